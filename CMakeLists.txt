@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(multimat VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MM_BUILD_TESTS "Build the unit tests" ON)
+option(MM_BUILD_BENCH "Build the benchmarks" ON)
+option(MM_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(MM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+if(MM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O3 -march=x86-64-v2)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
+
+# Catalog YAML embedded into the library.
+file(GLOB_RECURSE MM_CATALOG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/catalog/*.yaml)
+set(MM_CATALOG_CPP ${CMAKE_BINARY_DIR}/generated/catalog_data.cpp)
+add_custom_command(
+  OUTPUT ${MM_CATALOG_CPP}
+  COMMAND ${CMAKE_COMMAND} -DCATALOG_DIR=${CMAKE_SOURCE_DIR}/catalog -DOUTPUT=${MM_CATALOG_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_catalog.cmake
+  DEPENDS ${MM_CATALOG_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_catalog.cmake
+  COMMENT "Embedding the node catalog")
+
+file(GLOB_RECURSE MM_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER MM_LIB_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
+add_library(multimat_core STATIC ${MM_LIB_SOURCES} ${MM_CATALOG_CPP})
+target_include_directories(multimat_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(multimat_core PUBLIC MM_VERSION="${PROJECT_VERSION}"
+                           MM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(multimat_core PUBLIC yaml-cpp pugixml::pugixml nlohmann_json::nlohmann_json
+                      PNG::PNG ZLIB::ZLIB PkgConfig::OPENEXR Threads::Threads)
+
+# Node implementations register themselves from static initializers: link the whole archive.
+add_library(multimat::lib INTERFACE IMPORTED)
+set_target_properties(multimat::lib PROPERTIES
+  INTERFACE_LINK_LIBRARIES "$<LINK_LIBRARY:WHOLE_ARCHIVE,multimat_core>")
+
+add_executable(multimat src/cli/main.cpp)
+target_link_libraries(multimat PRIVATE multimat::lib)
+
+if(MM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(MM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB MM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(MM_BENCH_SOURCES)
+  add_executable(multimat_bench ${MM_BENCH_SOURCES})
+  target_link_libraries(multimat_bench PRIVATE multimat::lib benchmark::benchmark)
+endif()

@@ -1,0 +1,116 @@
+#pragma once
+// The node catalog: every node type as data (loaded from the YAML files under catalog/, which
+// are compiled into the binary). One source of truth for the readers and writers, validation,
+// repair, grammars, docs and the engine's implementation registry.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/diagnostic.h"
+#include "core/value.h"
+
+namespace mm {
+
+// Type of an image port. Variant ports are gray or color depending on the node's mode.
+enum class PortType : uint8_t { Gray, Color, Variant };
+std::string_view port_type_name(PortType t);
+
+enum class NodeKind : uint8_t {
+  Atomic,   // a Substance atomic filter (compFilter)
+  Library,  // an sbs:// library graph instance (compInstance)
+  Input,    // a graph image input (compInputBridge)
+  Output,   // a graph output (compOutputBridge)
+};
+std::string_view node_kind_name(NodeKind k);
+
+// How inheritable common parameters are resolved (Substance's relativeTo).
+enum class Inherit : uint8_t { Absolute = 0, RelativeToParent = 1, RelativeToInput = 2 };
+
+struct PortDef {
+  std::string name;  // slot identifier as in .sbs
+  PortType type = PortType::Variant;
+  bool primary = false;   // decides size inheritance ("relative to input")
+  bool required = false;  // validation fails when unconnected
+  std::string doc;
+};
+
+struct ParamDef {
+  std::string name;  // identifier as in .sbs
+  ValueType type = ValueType::Float;
+  Value default_value = 0.f;
+  // Soft range (slider range; values outside are allowed but warned about) and hard range
+  // (values outside are an error), per component.
+  std::optional<double> min, max;
+  std::optional<double> hard_min, hard_max;
+  std::vector<std::string> enum_labels;  // for enums (type Int): label of index i
+  std::vector<int> enum_values;          // stored index of label i when not 0..n-1 (sparse)
+  bool common = false;                   // one of the common (base) parameters
+  Inherit default_inherit = Inherit::Absolute;  // for common inheritable parameters
+  bool inheritable = false;
+  std::string doc;
+
+  bool is_enum() const { return !enum_labels.empty(); }
+  // Index of `label`, or nullopt.
+  std::optional<int> enum_value(std::string_view label) const;
+  // Label of stored value v, or nullopt.
+  const std::string* enum_label(int v) const;
+};
+
+struct NodeDef {
+  std::string name;  // catalog name used in CompactSBS (`blend`, `perlin_noise`)
+  NodeKind kind = NodeKind::Atomic;
+  std::string label;  // Designer's display name
+  std::string doc;    // one line
+  std::string category;
+  // Substance identity.
+  std::string sbs_filter;   // atomic: compFilter `filter`
+  std::string sbs_package;  // library: sbs://package.sbs
+  std::string sbs_graph;    // library: graph identifier inside the package
+  std::vector<PortDef> inputs;
+  std::vector<PortDef> outputs;
+  std::vector<ParamDef> params;  // node params followed by the common params
+  // Variant ports resolve from this bool parameter (true = color) when set, otherwise from the
+  // connected variant inputs, otherwise `variant_default`.
+  std::string mode_param;
+  PortType variant_default = PortType::Color;
+  std::string implementation_note;  // where our algorithm departs from or guesses Substance's
+
+  const ParamDef* find_param(std::string_view name) const;
+  const PortDef* find_input(std::string_view name) const;
+  const PortDef* find_output(std::string_view name) const;
+  int input_index(std::string_view name) const;   // -1 if absent
+  int output_index(std::string_view name) const;  // -1 if absent
+  const PortDef* primary_input() const;
+};
+
+class Catalog {
+ public:
+  // The built-in catalog (parsed once from the embedded YAML).
+  static const Catalog& builtin();
+
+  // Parses catalog YAML documents (one node or a list per document). Collects every problem
+  // instead of stopping at the first; throws UserError listing them if any.
+  static Catalog from_yaml(const std::vector<std::pair<std::string, std::string>>& files);
+
+  const NodeDef* find(std::string_view name) const;
+  // Lookup by Substance identity.
+  const NodeDef* find_atomic(std::string_view filter) const;
+  const NodeDef* find_library(std::string_view graph_identifier) const;
+
+  const std::vector<std::shared_ptr<const NodeDef>>& nodes() const { return nodes_; }
+  const std::vector<ParamDef>& common_params() const { return common_; }
+
+  void add(NodeDef def);  // replaces an entry of the same name
+
+ private:
+  std::vector<std::shared_ptr<const NodeDef>> nodes_;
+  std::map<std::string, size_t, std::less<>> by_name_;
+  std::vector<ParamDef> common_;
+};
+
+// JSON listing of the catalog (`multimat catalog --json`).
+std::string catalog_to_json(const Catalog& c);
+
+}  // namespace mm

@@ -1,0 +1,65 @@
+#include "core/image.h"
+
+#include <cmath>
+
+#include "core/diagnostic.h"
+
+namespace mm {
+
+Image::Image(int width, int height, int channels) : Image(width, height, channels, 0.f) {}
+
+Image::Image(int width, int height, int channels, float fill)
+    : w_(width), h_(height), c_(channels) {
+  MM_INTERNAL_ASSERT(width > 0 && height > 0 && (channels == 1 || channels == 4));
+  px_.assign(static_cast<size_t>(width) * height * channels, fill);
+}
+
+const float* Image::at_wrap(int x, int y) const { return at(wrap_index(x, w_), wrap_index(y, h_)); }
+
+Image convert_channels(const Image& src, int channels) {
+  if (src.channels() == channels) return src;
+  Image out(src.width(), src.height(), channels);
+  const size_t n = src.pixel_count();
+  const float* s = src.data();
+  float* d = out.data();
+  if (channels == 4) {
+    for (size_t i = 0; i < n; ++i) {
+      d[4 * i] = d[4 * i + 1] = d[4 * i + 2] = s[i];
+      d[4 * i + 3] = 1.f;
+    }
+  } else {
+    for (size_t i = 0; i < n; ++i) d[i] = (s[4 * i] + s[4 * i + 1] + s[4 * i + 2]) * (1.f / 3.f);
+  }
+  return out;
+}
+
+Image resize_bilinear(const Image& src, int width, int height) {
+  if (src.width() == width && src.height() == height) return src;
+  Image out(width, height, src.channels());
+  const int c = src.channels();
+  const float sx = static_cast<float>(src.width()) / width;
+  const float sy = static_cast<float>(src.height()) / height;
+  for (int y = 0; y < height; ++y) {
+    float fy = (y + 0.5f) * sy - 0.5f;
+    int y0 = static_cast<int>(std::floor(fy));
+    float ty = fy - y0;
+    float* o = out.row(y);
+    for (int x = 0; x < width; ++x) {
+      float fx = (x + 0.5f) * sx - 0.5f;
+      int x0 = static_cast<int>(std::floor(fx));
+      float tx = fx - x0;
+      const float* a = src.at_wrap(x0, y0);
+      const float* b = src.at_wrap(x0 + 1, y0);
+      const float* cc = src.at_wrap(x0, y0 + 1);
+      const float* d = src.at_wrap(x0 + 1, y0 + 1);
+      for (int k = 0; k < c; ++k) {
+        float top = a[k] + (b[k] - a[k]) * tx;
+        float bot = cc[k] + (d[k] - cc[k]) * tx;
+        o[x * c + k] = top + (bot - top) * ty;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace mm

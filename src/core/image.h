@@ -1,0 +1,61 @@
+#pragma once
+// Images of the engine: contiguous float32, 1 channel (grayscale) or 4 channels (RGBA),
+// row-major, interleaved. Sampling wraps around (materials tile).
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace mm {
+
+class Image {
+ public:
+  Image() = default;
+  Image(int width, int height, int channels);  // zero-filled
+  Image(int width, int height, int channels, float fill);
+
+  int width() const { return w_; }
+  int height() const { return h_; }
+  int channels() const { return c_; }
+  bool is_color() const { return c_ == 4; }
+  bool empty() const { return px_.empty(); }
+  size_t pixel_count() const { return static_cast<size_t>(w_) * h_; }
+  size_t size() const { return px_.size(); }  // floats
+  size_t bytes() const { return px_.size() * sizeof(float); }
+
+  float* data() { return px_.data(); }
+  const float* data() const { return px_.data(); }
+  float* row(int y) { return px_.data() + static_cast<size_t>(y) * w_ * c_; }
+  const float* row(int y) const { return px_.data() + static_cast<size_t>(y) * w_ * c_; }
+  float* at(int x, int y) { return row(y) + static_cast<size_t>(x) * c_; }
+  const float* at(int x, int y) const { return row(y) + static_cast<size_t>(x) * c_; }
+  // Wrapping access (any x, y).
+  const float* at_wrap(int x, int y) const;
+
+  bool operator==(const Image& o) const = default;
+
+ private:
+  int w_ = 0, h_ = 0, c_ = 0;
+  std::vector<float> px_;
+};
+
+using ImagePtr = std::shared_ptr<const Image>;
+
+inline int wrap_index(int i, int n) {
+  int r = i % n;
+  return r < 0 ? r + n : r;
+}
+
+// Channel value of a pixel as RGBA: grayscale g reads as (g, g, g, 1).
+inline float rgba_channel(const Image& img, const float* px, int ch) {
+  if (img.channels() == 4) return px[ch];
+  return ch == 3 ? 1.f : px[0];
+}
+
+// Converts to the requested channel count: gray -> RGBA (g,g,g,1); RGBA -> gray by mean of RGB.
+Image convert_channels(const Image& src, int channels);
+
+// Bilinear resample to a new size, wrapping (used where an input's size differs from the node's).
+Image resize_bilinear(const Image& src, int width, int height);
+
+}  // namespace mm

@@ -1,0 +1,502 @@
+#include "engine/engine.h"
+
+#include <chrono>
+#include <cmath>
+#include <new>
+#include <set>
+
+#include "core/hash.h"
+#include "engine/node_context.h"
+#include "engine/node_registry.h"
+#include "graph/validate.h"
+
+namespace mm {
+
+namespace {
+
+DynamicResolver& dynamic_resolver() {
+  static DynamicResolver r;
+  return r;
+}
+
+void hash_value(Hasher& h, const Value& v) {
+  h.add_u64(v.index());
+  std::visit(
+      [&h](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, bool>) h.add_u64(x);
+        else if constexpr (std::is_same_v<T, int32_t>) h.add_i64(x);
+        else if constexpr (std::is_same_v<T, float>) h.add_float(x);
+        else if constexpr (std::is_same_v<T, std::string>) h.add_string(x);
+        else if constexpr (std::is_same_v<T, Gradient>) {
+          h.add_u64(x.size());
+          for (const auto& k : x) {
+            h.add_float(k.position).add_float(k.midpoint);
+            for (float c : k.color) h.add_float(c);
+          }
+        } else if constexpr (std::is_same_v<T, Curve>) {
+          h.add_u64(x.size());
+          for (const auto& k : x) {
+            for (float c : k.position) h.add_float(c);
+            for (float c : k.left) h.add_float(c);
+            for (float c : k.right) h.add_float(c);
+            h.add_u64(k.left_broken * 1 + k.right_broken * 2 + k.locked * 4);
+          }
+        } else {
+          for (auto c : x) {
+            if constexpr (std::is_same_v<typename T::value_type, float>) h.add_float(c);
+            else h.add_i64(c);
+          }
+        }
+      },
+      v);
+}
+
+Diagnostic node_diag(const Graph& g, const Node& n, std::string field, std::string msg,
+                     Severity sev = Severity::Error) {
+  Diagnostic d;
+  d.severity = sev;
+  d.graph = g.name;
+  d.node = n.id;
+  d.field = std::move(field);
+  d.message = std::move(msg);
+  return d;
+}
+
+// Value of a graph-level base parameter, or `fallback`.
+template <typename T>
+T base_param(const Graph& g, const char* name, T fallback) {
+  auto it = g.base_params.find(name);
+  if (it == g.base_params.end()) return fallback;
+  if (const T* p = std::get_if<T>(&it->second.value)) return *p;
+  return fallback;
+}
+
+// Resamples / converts an input to what the node expects.
+ImagePtr conform(const ImagePtr& img, int w, int h, int channels) {
+  if (img->width() == w && img->height() == h && img->channels() == channels) return img;
+  Image tmp = (img->width() == w && img->height() == h) ? *img : resize_bilinear(*img, w, h);
+  if (tmp.channels() != channels) tmp = convert_channels(tmp, channels);
+  return std::make_shared<Image>(std::move(tmp));
+}
+
+bool needs_clamp(const Image& img) {
+  const float* p = img.data();
+  for (size_t i = 0, n = img.size(); i < n; ++i)
+    if (!(p[i] >= 0.f && p[i] <= 1.f)) return true;
+  return false;
+}
+
+ImagePtr clamped(const ImagePtr& img, ThreadPool& pool) {
+  if (!needs_clamp(*img)) return img;
+  auto out = std::make_shared<Image>(*img);
+  float* p = out->data();
+  pool.parallel_for(
+      static_cast<int64_t>(out->size()),
+      [p](int64_t a, int64_t b) {
+        for (int64_t i = a; i < b; ++i) {
+          float v = p[i];
+          p[i] = v >= 0.f ? (v <= 1.f ? v : 1.f) : 0.f;  // NaN -> 0
+        }
+      },
+      1 << 16);
+  return out;
+}
+
+}  // namespace
+
+void set_dynamic_resolver(DynamicResolver r) { dynamic_resolver() = std::move(r); }
+
+ImagePtr EvalResult::image(const Graph& g, std::string_view id) const {
+  int i = g.index_of(id);
+  if (i < 0 || i >= static_cast<int>(nodes.size()) || nodes[i].outputs.empty()) return nullptr;
+  return nodes[i].outputs.front();
+}
+
+Engine::Engine(const Catalog& catalog) : catalog_(catalog) {}
+
+void Engine::clear_cache() {
+  cache_.clear();
+  lru_.clear();
+  cache_used_ = 0;
+}
+
+uint64_t Engine::cache_bytes() const { return cache_used_; }
+
+const Engine::CacheEntry* Engine::cache_get(uint64_t key) {
+  auto it = cache_.find(key);
+  if (it == cache_.end()) return nullptr;
+  lru_.splice(lru_.begin(), lru_, it->second.lru);
+  return &it->second;
+}
+
+void Engine::cache_put(uint64_t key, const std::vector<ImagePtr>& outputs) {
+  if (cache_.count(key)) return;
+  uint64_t bytes = 0;
+  for (const auto& o : outputs)
+    if (o) bytes += o->bytes();
+  if (bytes > cache_budget_) return;
+  while (cache_used_ + bytes > cache_budget_ && !lru_.empty()) {
+    uint64_t victim = lru_.back();
+    lru_.pop_back();
+    auto it = cache_.find(victim);
+    cache_used_ -= it->second.bytes;
+    cache_.erase(it);
+  }
+  lru_.push_front(key);
+  cache_.emplace(key, CacheEntry{outputs, bytes, lru_.begin()});
+  cache_used_ += bytes;
+}
+
+EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
+  using clock = std::chrono::steady_clock;
+  EvalResult res;
+  const int n = static_cast<int>(g.nodes.size());
+  res.nodes.resize(n);
+  ThreadPool& pool = opts.pool ? *opts.pool : ThreadPool::global();
+
+  GraphTypes types;
+  ValidateOptions vopts;
+  vopts.require_outputs = false;
+  Diagnostics vd = validate(g, catalog_, &types, vopts);
+  std::set<std::string> invalid;
+  for (auto& d : vd) {
+    if (d.severity == Severity::Error) invalid.insert(d.node);
+    res.diagnostics.push_back(std::move(d));
+  }
+  auto order = topological_order(g);
+  if (!order) {
+    res.failed = n;
+    return res;
+  }
+
+  std::map<std::string_view, int> index;
+  for (int i = 0; i < n; ++i) index.emplace(g.nodes[i].id, i);
+
+  // Which nodes are needed.
+  std::vector<char> needed(n, opts.targets.empty() ? 1 : 0);
+  if (!opts.targets.empty()) {
+    std::vector<int> stack;
+    for (const auto& t : opts.targets) {
+      auto it = index.find(t);
+      if (it == index.end()) {
+        Diagnostic d;
+        d.graph = g.name;
+        d.node = t;
+        d.message = "requested node does not exist";
+        res.diagnostics.push_back(d);
+        continue;
+      }
+      stack.push_back(it->second);
+    }
+    while (!stack.empty()) {
+      int i = stack.back();
+      stack.pop_back();
+      if (needed[i]) continue;
+      needed[i] = 1;
+      for (const auto& [slot, c] : g.nodes[i].inputs) {
+        auto it = index.find(c.node);
+        if (it != index.end()) stack.push_back(it->second);
+      }
+    }
+  }
+
+  // Graph-level settings.
+  Int2 parent = opts.size_log2.value_or(Int2{9, 9});
+  if (!opts.size_log2) {
+    auto it = g.base_params.find("outputsize");
+    if (it != g.base_params.end() && std::holds_alternative<Int2>(it->second.value) &&
+        it->second.inherit.value_or(Inherit::Absolute) == Inherit::Absolute)
+      parent = std::get<Int2>(it->second.value);
+  }
+  for (int a = 0; a < 2; ++a)
+    if (parent[a] < 0 || parent[a] > kMaxSizeLog2) {
+      Diagnostic d;
+      d.graph = g.name;
+      d.field = "outputsize";
+      d.message = "graph size 2^" + std::to_string(parent[a]) + " is outside 1..8192 pixels";
+      res.diagnostics.push_back(d);
+      res.failed = n;
+      return res;
+    }
+  const int parent_format = base_param<int32_t>(g, "format", 0);
+  const int parent_tiling = base_param<int32_t>(g, "tiling", 3);
+
+  // Exposed parameter values (defaults overridden by options).
+  for (const auto& [id, v] : opts.params)
+    if (!g.find_param(id)) {
+      Diagnostic d;
+      d.graph = g.name;
+      d.field = "params." + id;
+      d.message = "graph has no exposed parameter '" + id + "'";
+      d.severity = Severity::Warning;
+      res.diagnostics.push_back(d);
+    }
+
+  struct Plan {
+    const NodeDef* def = nullptr;
+    std::vector<Value> params;
+    std::vector<int> input_src;      // node index per def input, -1 if none
+    std::vector<int> input_out;      // output index of the source
+    std::vector<int> out_channels;
+    int tiling = 3, format = 0;
+    uint32_t seed = 0;
+    bool ok = false;
+  };
+  std::vector<Plan> plans(n);
+  uint64_t estimated = 0;
+  DynamicContext dctx{g, opts, parent, opts.seed};
+
+  for (int i : *order) {
+    if (!needed[i]) continue;
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
+    NodeResult& r = res.nodes[i];
+    p.def = node_def(node, catalog_);
+    if (!p.def || invalid.count(node.id)) continue;
+    const NodeDef& def = *p.def;
+    // Inputs.
+    bool inputs_ok = true;
+    p.input_src.assign(def.inputs.size(), -1);
+    p.input_out.assign(def.inputs.size(), 0);
+    for (size_t k = 0; k < def.inputs.size(); ++k) {
+      auto it = node.inputs.find(def.inputs[k].name);
+      if (it == node.inputs.end()) continue;
+      int src = index.at(it->second.node);
+      if (!plans[src].ok) {
+        inputs_ok = false;
+        break;
+      }
+      p.input_src[k] = src;
+      p.input_out[k] = it->second.output.empty() ? 0 : node_def(g.nodes[src], catalog_)->output_index(it->second.output);
+    }
+    if (!inputs_ok) {
+      res.diagnostics.push_back(node_diag(g, node, "inputs",
+                                          "not executed: an input node failed", Severity::Note));
+      continue;
+    }
+    // Parameters.
+    bool params_ok = true;
+    p.params.resize(def.params.size());
+    for (size_t k = 0; k < def.params.size(); ++k) {
+      const ParamDef& pd = def.params[k];
+      auto it = node.params.find(pd.name);
+      if (it == node.params.end()) {
+        p.params[k] = pd.default_value;
+        continue;
+      }
+      if (it->second.function) {
+        if (!dynamic_resolver()) {
+          res.diagnostics.push_back(node_diag(g, node, "params." + pd.name,
+                                              "dynamic (function graph) values are not "
+                                              "executable in this build"));
+          params_ok = false;
+          break;
+        }
+        try {
+          p.params[k] = dynamic_resolver()(*it->second.function, pd.type, dctx);
+        } catch (const UserError& e) {
+          Diagnostic d = e.diagnostic();
+          d.graph = g.name;
+          d.node = node.id;
+          if (d.field.empty()) d.field = "params." + pd.name;
+          res.diagnostics.push_back(d);
+          params_ok = false;
+          break;
+        }
+      } else {
+        p.params[k] = it->second.value;
+      }
+    }
+    if (!params_ok) continue;
+    auto inherit_of = [&](const char* name) {
+      const ParamDef* pd = def.find_param(name);
+      auto it = node.params.find(name);
+      if (it != node.params.end() && it->second.inherit) return *it->second.inherit;
+      return pd ? pd->default_inherit : Inherit::Absolute;
+    };
+    auto param_index = [&](const char* name) -> int {
+      for (size_t k = 0; k < def.params.size(); ++k)
+        if (def.params[k].name == name) return static_cast<int>(k);
+      return -1;
+    };
+    // Primary input (size inheritance).
+    int primary_src = -1;
+    for (size_t k = 0; k < def.inputs.size(); ++k)
+      if (p.input_src[k] >= 0 && (def.inputs[k].primary || primary_src < 0)) {
+        if (def.inputs[k].primary || primary_src < 0) primary_src = p.input_src[k];
+        if (def.inputs[k].primary) break;
+      }
+    // Size.
+    Int2 size = parent;
+    if (int k = param_index("outputsize"); k >= 0) {
+      Int2 v = std::get<Int2>(p.params[k]);
+      Inherit inh = inherit_of("outputsize");
+      Int2 base = parent;
+      if (inh == Inherit::RelativeToInput && primary_src >= 0)
+        base = {res.nodes[primary_src].width_log2, res.nodes[primary_src].height_log2};
+      size = inh == Inherit::Absolute ? v : Int2{base[0] + v[0], base[1] + v[1]};
+    } else if (primary_src >= 0) {
+      size = {res.nodes[primary_src].width_log2, res.nodes[primary_src].height_log2};
+    }
+    bool size_ok = true;
+    for (int a = 0; a < 2; ++a) {
+      if (size[a] > kMaxSizeLog2) {
+        res.diagnostics.push_back(node_diag(
+            g, node, "params.outputsize",
+            "output size 2^" + std::to_string(size[a]) + " = " +
+                std::to_string(1ll << std::min(size[a], 40)) +
+                " pixels is over the limit of 8192 (2^13)"));
+        size_ok = false;
+        break;
+      }
+      size[a] = std::max(size[a], 0);
+    }
+    if (!size_ok) continue;
+    r.width_log2 = size[0];
+    r.height_log2 = size[1];
+    r.width = 1 << size[0];
+    r.height = 1 << size[1];
+    // Seed, format, tiling.
+    auto inherited_int = [&](const char* name, int parent_value) {
+      int k = param_index(name);
+      if (k < 0) return parent_value;
+      int v = std::get<int32_t>(p.params[k]);
+      Inherit inh = inherit_of(name);
+      if (inh == Inherit::Absolute) return v;
+      if (std::string_view(name) == "randomseed") return parent_value + v;
+      return parent_value;  // format/tiling relative to parent: take the parent's value
+    };
+    p.seed = static_cast<uint32_t>(inherited_int("randomseed", static_cast<int>(opts.seed)));
+    p.format = inherited_int("format", parent_format);
+    p.tiling = inherited_int("tiling", parent_tiling);
+    p.out_channels.clear();
+    for (PortType t : types.outputs[i]) p.out_channels.push_back(t == PortType::Gray ? 1 : 4);
+    // Hash.
+    Hasher h;
+    h.add_string(def.name);
+    if (node.custom_def) h.add_string(def.sbs_package);
+    for (const auto& v : p.params) hash_value(h, v);
+    for (size_t k = 0; k < def.inputs.size(); ++k) {
+      int src = p.input_src[k];
+      h.add_u64(src < 0 ? 0 : res.nodes[src].hash ^ mix64(p.input_out[k] + 1));
+      h.add_u64(src < 0 ? 0 : plans[src].out_channels[p.input_out[k]]);
+    }
+    h.add_i64(size[0]).add_i64(size[1]).add_u64(p.seed).add_i64(p.tiling).add_i64(p.format);
+    h.add_u64(types.mode[i] == PortType::Color);
+    if (def.kind == NodeKind::Input) {
+      // Bound images are part of the key by identity of their content pointer and size.
+      auto id = param_value(node, def, "identifier");
+      if (id && std::holds_alternative<std::string>(*id)) {
+        auto it = opts.inputs.find(std::get<std::string>(*id));
+        h.add_u64(it == opts.inputs.end() ? 0 : reinterpret_cast<uintptr_t>(it->second.get()));
+      }
+    }
+    r.hash = h.value();
+    for (int c : p.out_channels) estimated += uint64_t(r.width) * r.height * c * sizeof(float);
+    p.ok = true;
+  }
+
+  if (estimated > opts.memory_budget) {
+    Diagnostic d;
+    d.graph = g.name;
+    d.message = "graph needs about " + std::to_string(estimated >> 20) +
+                " MiB of images, over the memory budget of " +
+                std::to_string(opts.memory_budget >> 20) + " MiB (use a smaller size or raise the budget)";
+    res.diagnostics.push_back(d);
+    res.failed = n;
+    return res;
+  }
+
+  // Execute in order.
+  std::vector<char> done(n, 0);
+  for (int i : *order) {
+    if (!needed[i]) continue;
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
+    NodeResult& r = res.nodes[i];
+    if (!p.ok) {
+      ++res.failed;
+      continue;
+    }
+    bool inputs_ready = true;
+    for (int src : p.input_src)
+      if (src >= 0 && !done[src]) inputs_ready = false;
+    if (!inputs_ready) {
+      res.diagnostics.push_back(
+          node_diag(g, node, "inputs", "not executed: an input node failed", Severity::Note));
+      ++res.failed;
+      continue;
+    }
+    if (const CacheEntry* e = cache_get(r.hash)) {
+      r.outputs = e->outputs;
+      r.ok = true;
+      done[i] = 1;
+      ++res.reused;
+      continue;
+    }
+    const NodeDef& def = *p.def;
+    NodeFn fn = find_node_impl(def.name);
+    if (!fn) {
+      res.diagnostics.push_back(node_diag(
+          g, node, "type",
+          node.custom_def ? "node type '" + node.type + "' is not in the catalog and cannot be executed"
+                          : "node type '" + node.type + "' has no implementation"));
+      ++res.failed;
+      continue;
+    }
+    NodeContext ctx{node, def, opts, p.params, {}, p.out_channels, r.width, r.height,
+                    r.width_log2, r.height_log2, p.seed, p.tiling, types.mode[i] == PortType::Color,
+                    pool, {}, &res.diagnostics};
+    std::vector<ImagePtr> held;  // conformed inputs kept alive for the call
+    for (size_t k = 0; k < def.inputs.size(); ++k) {
+      int src = p.input_src[k];
+      if (src < 0) {
+        ctx.inputs.push_back(nullptr);
+        continue;
+      }
+      const ImagePtr& img = res.nodes[src].outputs.at(p.input_out[k]);
+      PortType pt = def.inputs[k].type == PortType::Variant ? types.mode[i] : def.inputs[k].type;
+      held.push_back(conform(img, r.width, r.height, pt == PortType::Gray ? 1 : 4));
+      ctx.inputs.push_back(held.back().get());
+    }
+    ctx.outputs.resize(def.outputs.size());
+    auto t0 = clock::now();
+    try {
+      fn(ctx);
+      for (size_t k = 0; k < ctx.outputs.size(); ++k) {
+        if (!ctx.outputs[k])
+          internal_fail(("node '" + def.name + "' produced no image for output " +
+                         std::to_string(k))
+                            .c_str(),
+                        __FILE__, __LINE__);
+        if (p.format <= 1) ctx.outputs[k] = clamped(ctx.outputs[k], pool);
+      }
+    } catch (const UserError& e) {
+      Diagnostic d = e.diagnostic();
+      d.graph = g.name;
+      if (d.node.empty()) d.node = node.id;
+      res.diagnostics.push_back(d);
+      ++res.failed;
+      continue;
+    } catch (const std::bad_alloc&) {
+      res.diagnostics.push_back(node_diag(g, node, "", "out of memory while executing"));
+      ++res.failed;
+      continue;
+    } catch (const std::exception& e) {
+      res.diagnostics.push_back(node_diag(g, node, "", std::string("internal error: ") + e.what()));
+      ++res.failed;
+      continue;
+    }
+    r.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    r.outputs = std::move(ctx.outputs);
+    r.ok = true;
+    r.executed = true;
+    done[i] = 1;
+    ++res.executed;
+    cache_put(r.hash, r.outputs);
+  }
+  return res;
+}
+
+}  // namespace mm

@@ -1,0 +1,48 @@
+// Graph input and output nodes.
+#include "engine/engine.h"
+#include "engine/node_context.h"
+#include "engine/node_registry.h"
+
+namespace mm {
+namespace {
+
+void input_node(NodeContext& c, bool color) {
+  const std::string& id = c.s("identifier");
+  auto it = c.options.inputs.find(id);
+  if (it != c.options.inputs.end() && it->second) {
+    const Image& src = *it->second;
+    Image img = (src.width() == c.width && src.height() == c.height)
+                    ? src
+                    : resize_bilinear(src, c.width, c.height);
+    if (img.channels() != c.output_channels[0]) img = convert_channels(img, c.output_channels[0]);
+    c.set_output(0, std::make_shared<Image>(std::move(img)));
+    return;
+  }
+  c.warn("inputs", "graph input '" + id + "' is not bound; using its default value");
+  Image& out = c.new_output(0);
+  if (color) {
+    Float4 v = c.f4("default");
+    float* p = out.data();
+    for (size_t i = 0, n = out.pixel_count(); i < n; ++i)
+      for (int k = 0; k < 4; ++k) p[4 * i + k] = v[k];
+  } else {
+    std::fill(out.data(), out.data() + out.size(), c.f("default"));
+  }
+}
+
+void input_color(NodeContext& c) { input_node(c, true); }
+void input_grayscale(NodeContext& c) { input_node(c, false); }
+
+void output_node(NodeContext& c) {
+  const Image* in = c.inputs[0];
+  if (!in) c.fail("inputs.inputNodeOutput", "output node has no input connected");
+  c.set_output(0, std::make_shared<Image>(*in));
+}
+
+}  // namespace
+
+MM_REGISTER_NODE("input_color", input_color);
+MM_REGISTER_NODE("input_grayscale", input_grayscale);
+MM_REGISTER_NODE("output", output_node);
+
+}  // namespace mm

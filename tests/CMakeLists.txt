@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers (golden images, temporary dirs, running the CLI).
+file(GLOB MM_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(mm_test_support STATIC ${MM_TEST_SUPPORT_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/golden.h)
+set_target_properties(mm_test_support PROPERTIES LINKER_LANGUAGE CXX)
+target_include_directories(mm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mm_test_support PUBLIC multimat::lib GTest::gtest)
+target_compile_definitions(mm_test_support PUBLIC
+  MM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  MM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+  MM_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  MM_BINARY="$<TARGET_FILE:multimat>")
+
+# One test executable per folder under tests/ (tests/<area>/*.cpp -> test_<area>).
+file(GLOB MM_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${MM_TEST_DIRS})
+  get_filename_component(area ${dir} NAME)
+  if(NOT IS_DIRECTORY ${dir} OR area STREQUAL "support" OR area STREQUAL "golden_data")
+    continue()
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    continue()
+  endif()
+  add_executable(test_${area} ${sources})
+  target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${area} PRIVATE mm_test_support GTest::gtest_main)
+  add_dependencies(test_${area} multimat)
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area}
+                       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()

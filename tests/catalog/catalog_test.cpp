@@ -1,0 +1,68 @@
+#include "catalog/catalog.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "engine/node_registry.h"
+
+namespace mm {
+namespace {
+
+TEST(Catalog, BuiltinLoads) {
+  const Catalog& c = Catalog::builtin();
+  EXPECT_NE(c.find("output"), nullptr);
+  EXPECT_FALSE(c.common_params().empty());
+}
+
+// Every catalog entry has an implementation, and every implementation has an entry.
+TEST(Catalog, EntriesAndImplementationsMatch) {
+  const Catalog& c = Catalog::builtin();
+  std::set<std::string> impls;
+  for (const auto& n : registered_node_names()) impls.insert(n);
+  for (const auto& n : c.nodes())
+    EXPECT_TRUE(impls.count(n->name)) << "catalog entry without implementation: " << n->name;
+  for (const auto& n : impls)
+    EXPECT_NE(c.find(n), nullptr) << "implementation without catalog entry: " << n;
+}
+
+TEST(Catalog, EveryNodeIsDocumented) {
+  for (const auto& n : Catalog::builtin().nodes()) {
+    EXPECT_FALSE(n->doc.empty()) << n->name;
+    EXPECT_FALSE(n->label.empty()) << n->name;
+    for (const auto& p : n->params) EXPECT_FALSE(p.doc.empty()) << n->name << "." << p.name;
+  }
+}
+
+TEST(Catalog, CommonParamsOnAtomicNodes) {
+  for (const auto& n : Catalog::builtin().nodes()) {
+    if (n->kind != NodeKind::Atomic) continue;
+    for (const char* p : {"outputsize", "format", "tiling", "randomseed"})
+      EXPECT_NE(n->find_param(p), nullptr) << n->name << " lacks " << p;
+  }
+}
+
+TEST(Catalog, CollectsAllErrors) {
+  std::string bad = R"(
+- {name: a, kind: atomic, doc: x}
+- {name: b, kind: weird, doc: y, filter: b}
+- {name: c, kind: atomic, filter: c, params: [{name: p, type: nosuch}]}
+)";
+  try {
+    Catalog::from_yaml({{"bad.yaml", bad}});
+    FAIL() << "expected an error";
+  } catch (const UserError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("node a"), std::string::npos) << m;
+    EXPECT_NE(m.find("unknown kind 'weird'"), std::string::npos) << m;
+    EXPECT_NE(m.find("unknown type 'nosuch'"), std::string::npos) << m;
+    EXPECT_NE(m.find("needs a one-line doc"), std::string::npos) << m;
+  }
+}
+
+TEST(Catalog, MalformedYamlIsAnError) {
+  EXPECT_THROW(Catalog::from_yaml({{"x.yaml", "name: [unclosed"}}), UserError);
+}
+
+}  // namespace
+}  // namespace mm
