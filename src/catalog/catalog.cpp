@@ -11,27 +11,33 @@ namespace mm {
 
 std::string_view port_type_name(PortType t) {
   switch (t) {
-    case PortType::Gray: return "gray";
-    case PortType::Color: return "color";
-    case PortType::Variant: return "variant";
+    case PortType::Gray:
+      return "gray";
+    case PortType::Color:
+      return "color";
+    case PortType::Variant:
+      return "variant";
   }
   return "?";
 }
 
 std::string_view node_kind_name(NodeKind k) {
   switch (k) {
-    case NodeKind::Atomic: return "atomic";
-    case NodeKind::Library: return "library";
-    case NodeKind::Input: return "input";
-    case NodeKind::Output: return "output";
+    case NodeKind::Atomic:
+      return "atomic";
+    case NodeKind::Library:
+      return "library";
+    case NodeKind::Input:
+      return "input";
+    case NodeKind::Output:
+      return "output";
   }
   return "?";
 }
 
 std::optional<int> ParamDef::enum_value(std::string_view label) const {
   for (size_t i = 0; i < enum_labels.size(); ++i)
-    if (enum_labels[i] == label)
-      return enum_values.empty() ? static_cast<int>(i) : enum_values[i];
+    if (enum_labels[i] == label) return enum_values.empty() ? static_cast<int>(i) : enum_values[i];
   return std::nullopt;
 }
 
@@ -136,15 +142,18 @@ struct Loader {
                                    const std::string& field) {
     try {
       switch (t) {
-        case ValueType::Bool: return y.as<bool>();
+        case ValueType::Bool:
+          return y.as<bool>();
         case ValueType::Int:
           if (p.is_enum() && y.IsScalar()) {
             auto s = y.as<std::string>();
             if (auto v = p.enum_value(s)) return int32_t{*v};
           }
           return y.as<int32_t>();
-        case ValueType::Float: return y.as<float>();
-        case ValueType::String: return y.as<std::string>();
+        case ValueType::Float:
+          return y.as<float>();
+        case ValueType::String:
+          return y.as<std::string>();
         case ValueType::Gradient: {
           Gradient g;
           for (const auto& k : y) {
@@ -170,8 +179,9 @@ struct Loader {
         default: {
           int n = component_count(t);
           if (!y.IsSequence() || static_cast<int>(y.size()) != n) {
-            error(field, "expected a list of " + std::to_string(n) + " numbers for " +
-                             std::string(type_name(t)),
+            error(field,
+                  "expected a list of " + std::to_string(n) + " numbers for " +
+                      std::string(type_name(t)),
                   y);
             return std::nullopt;
           }
@@ -228,10 +238,14 @@ struct Loader {
     if (y["inherit"]) {
       auto s = y["inherit"].as<std::string>();
       p.inheritable = true;
-      if (s == "absolute") p.default_inherit = Inherit::Absolute;
-      else if (s == "relative_to_parent") p.default_inherit = Inherit::RelativeToParent;
-      else if (s == "relative_to_input") p.default_inherit = Inherit::RelativeToInput;
-      else error(field, "unknown inherit mode '" + s + "'", y);
+      if (s == "absolute")
+        p.default_inherit = Inherit::Absolute;
+      else if (s == "relative_to_parent")
+        p.default_inherit = Inherit::RelativeToParent;
+      else if (s == "relative_to_input")
+        p.default_inherit = Inherit::RelativeToInput;
+      else
+        error(field, "unknown inherit mode '" + s + "'", y);
     }
     if (y["default"]) {
       auto v = parse_value(y["default"], p.type, p, field + ".default");
@@ -258,8 +272,10 @@ struct Loader {
       port.name = e["name"].as<std::string>();
       auto ts = e["type"] ? e["type"].as<std::string>() : "variant";
       auto t = port_type(ts);
-      if (!t) error(field + "." + port.name, "unknown port type '" + ts + "'", e);
-      else port.type = *t;
+      if (!t)
+        error(field + "." + port.name, "unknown port type '" + ts + "'", e);
+      else
+        port.type = *t;
       port.primary = e["primary"] && e["primary"].as<bool>();
       port.required = e["required"] && e["required"].as<bool>();
       if (e["doc"]) port.doc = e["doc"].as<std::string>();
@@ -277,14 +293,21 @@ struct Loader {
     d.name = y["name"].as<std::string>();
     node = d.name;
     std::string kind = y["kind"] ? y["kind"].as<std::string>() : "";
-    if (kind == "atomic") d.kind = NodeKind::Atomic;
-    else if (kind == "library") d.kind = NodeKind::Library;
-    else if (kind == "input") d.kind = NodeKind::Input;
-    else if (kind == "output") d.kind = NodeKind::Output;
-    else error("kind", "unknown kind '" + kind + "' (atomic, library, input, output)", y);
+    if (kind == "atomic")
+      d.kind = NodeKind::Atomic;
+    else if (kind == "library")
+      d.kind = NodeKind::Library;
+    else if (kind == "input")
+      d.kind = NodeKind::Input;
+    else if (kind == "output")
+      d.kind = NodeKind::Output;
+    else
+      error("kind", "unknown kind '" + kind + "' (atomic, library, input, output)", y);
     if (y["label"]) d.label = y["label"].as<std::string>();
-    if (y["doc"]) d.doc = y["doc"].as<std::string>();
-    else error("doc", "every node needs a one-line doc", y);
+    if (y["doc"])
+      d.doc = y["doc"].as<std::string>();
+    else
+      error("doc", "every node needs a one-line doc", y);
     if (y["category"]) d.category = y["category"].as<std::string>();
     if (y["filter"]) d.sbs_filter = y["filter"].as<std::string>();
     if (y["package"]) d.sbs_package = y["package"].as<std::string>();
@@ -298,8 +321,10 @@ struct Loader {
       if (m["param"]) d.mode_param = m["param"].as<std::string>();
       if (m["default"]) {
         auto t = port_type(m["default"].as<std::string>());
-        if (t && *t != PortType::Variant) d.variant_default = *t;
-        else error("mode.default", "must be gray or color", m);
+        if (t && *t != PortType::Variant)
+          d.variant_default = *t;
+        else
+          error("mode.default", "must be gray or color", m);
       }
     }
     parse_ports(y["inputs"], d.inputs, "inputs");

@@ -44,9 +44,9 @@ struct ParamDef {
   // (values outside are an error), per component.
   std::optional<double> min, max;
   std::optional<double> hard_min, hard_max;
-  std::vector<std::string> enum_labels;  // for enums (type Int): label of index i
-  std::vector<int> enum_values;          // stored index of label i when not 0..n-1 (sparse)
-  bool common = false;                   // one of the common (base) parameters
+  std::vector<std::string> enum_labels;         // for enums (type Int): label of index i
+  std::vector<int> enum_values;                 // stored index of label i when not 0..n-1 (sparse)
+  bool common = false;                          // one of the common (base) parameters
   Inherit default_inherit = Inherit::Absolute;  // for common inheritable parameters
   bool inheritable = false;
   std::string doc;

@@ -40,8 +40,8 @@ std::string to_string(const Diagnostics& d) {
 UserError::UserError(Diagnostic d) : std::runtime_error(d.to_string()), diag_(std::move(d)) {}
 
 UserError::UserError(std::string node, std::string field, std::string message)
-    : UserError(Diagnostic{Severity::Error, {}, {}, std::move(node), std::move(field),
-                           std::move(message)}) {}
+    : UserError(Diagnostic{
+          Severity::Error, {}, {}, std::move(node), std::move(field), std::move(message)}) {}
 
 void rethrow_with(const UserError& e, const std::string& file, const std::string& graph,
                   const std::string& node) {

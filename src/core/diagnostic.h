@@ -55,7 +55,7 @@ class InternalError : public std::logic_error {
 
 }  // namespace mm
 
-#define MM_INTERNAL_ASSERT(cond) \
-  do {                           \
+#define MM_INTERNAL_ASSERT(cond)                                 \
+  do {                                                           \
     if (!(cond)) ::mm::internal_fail(#cond, __FILE__, __LINE__); \
   } while (0)

@@ -1,11 +1,11 @@
 #include "core/file_util.h"
 
+#include <unistd.h>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/diagnostic.h"
 

@@ -14,7 +14,9 @@ Image::Image(int width, int height, int channels, float fill)
   px_.assign(static_cast<size_t>(width) * height * channels, fill);
 }
 
-const float* Image::at_wrap(int x, int y) const { return at(wrap_index(x, w_), wrap_index(y, h_)); }
+const float* Image::at_wrap(int x, int y) const {
+  return at(wrap_index(x, w_), wrap_index(y, h_));
+}
 
 Image convert_channels(const Image& src, int channels) {
   if (src.channels() == channels) return src;

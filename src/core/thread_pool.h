@@ -23,8 +23,7 @@ class ThreadPool {
   // Calls fn(begin, end) over [0, n) in chunks of at least `grain` indices, on the workers and
   // the calling thread; returns when all are done. Nested calls from inside fn run inline.
   // The first exception thrown by fn is rethrown here.
-  void parallel_for(int64_t n, const std::function<void(int64_t, int64_t)>& fn,
-                    int64_t grain = 1);
+  void parallel_for(int64_t n, const std::function<void(int64_t, int64_t)>& fn, int64_t grain = 1);
 
   // The process-wide pool used by the engine unless one is passed explicitly.
   static ThreadPool& global();
@@ -46,8 +45,7 @@ class ThreadPool {
 };
 
 // Convenience: rows [0, height) in bands, fn(y0, y1).
-inline void parallel_rows(ThreadPool& pool, int height,
-                          const std::function<void(int, int)>& fn) {
+inline void parallel_rows(ThreadPool& pool, int height, const std::function<void(int, int)>& fn) {
   pool.parallel_for(
       height, [&fn](int64_t a, int64_t b) { fn(static_cast<int>(a), static_cast<int>(b)); }, 1);
 }

@@ -57,7 +57,9 @@ enum class ValueType : uint8_t {
   Curve,
 };
 
-inline ValueType type_of(const Value& v) { return static_cast<ValueType>(v.index()); }
+inline ValueType type_of(const Value& v) {
+  return static_cast<ValueType>(v.index());
+}
 
 // "float", "int2", ... as written in the catalog and in CompactSBS.
 std::string_view type_name(ValueType t);

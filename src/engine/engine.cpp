@@ -24,10 +24,14 @@ void hash_value(Hasher& h, const Value& v) {
   std::visit(
       [&h](const auto& x) {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) h.add_u64(x);
-        else if constexpr (std::is_same_v<T, int32_t>) h.add_i64(x);
-        else if constexpr (std::is_same_v<T, float>) h.add_float(x);
-        else if constexpr (std::is_same_v<T, std::string>) h.add_string(x);
+        if constexpr (std::is_same_v<T, bool>)
+          h.add_u64(x);
+        else if constexpr (std::is_same_v<T, int32_t>)
+          h.add_i64(x);
+        else if constexpr (std::is_same_v<T, float>)
+          h.add_float(x);
+        else if constexpr (std::is_same_v<T, std::string>)
+          h.add_string(x);
         else if constexpr (std::is_same_v<T, Gradient>) {
           h.add_u64(x.size());
           for (const auto& k : x) {
@@ -44,8 +48,10 @@ void hash_value(Hasher& h, const Value& v) {
           }
         } else {
           for (auto c : x) {
-            if constexpr (std::is_same_v<typename T::value_type, float>) h.add_float(c);
-            else h.add_i64(c);
+            if constexpr (std::is_same_v<typename T::value_type, float>)
+              h.add_float(c);
+            else
+              h.add_i64(c);
           }
         }
       },
@@ -105,7 +111,9 @@ ImagePtr clamped(const ImagePtr& img, ThreadPool& pool) {
 
 }  // namespace
 
-void set_dynamic_resolver(DynamicResolver r) { dynamic_resolver() = std::move(r); }
+void set_dynamic_resolver(DynamicResolver r) {
+  dynamic_resolver() = std::move(r);
+}
 
 ImagePtr EvalResult::image(const Graph& g, std::string_view id) const {
   int i = g.index_of(id);
@@ -121,7 +129,9 @@ void Engine::clear_cache() {
   cache_used_ = 0;
 }
 
-uint64_t Engine::cache_bytes() const { return cache_used_; }
+uint64_t Engine::cache_bytes() const {
+  return cache_used_;
+}
 
 const Engine::CacheEntry* Engine::cache_get(uint64_t key) {
   auto it = cache_.find(key);
@@ -236,8 +246,8 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
   struct Plan {
     const NodeDef* def = nullptr;
     std::vector<Value> params;
-    std::vector<int> input_src;      // node index per def input, -1 if none
-    std::vector<int> input_out;      // output index of the source
+    std::vector<int> input_src;  // node index per def input, -1 if none
+    std::vector<int> input_out;  // output index of the source
     std::vector<int> out_channels;
     int tiling = 3, format = 0;
     uint32_t seed = 0;
@@ -268,11 +278,13 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
         break;
       }
       p.input_src[k] = src;
-      p.input_out[k] = it->second.output.empty() ? 0 : node_def(g.nodes[src], catalog_)->output_index(it->second.output);
+      p.input_out[k] = it->second.output.empty()
+                           ? 0
+                           : node_def(g.nodes[src], catalog_)->output_index(it->second.output);
     }
     if (!inputs_ok) {
-      res.diagnostics.push_back(node_diag(g, node, "inputs",
-                                          "not executed: an input node failed", Severity::Note));
+      res.diagnostics.push_back(
+          node_diag(g, node, "inputs", "not executed: an input node failed", Severity::Note));
       continue;
     }
     // Parameters.
@@ -342,11 +354,10 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     bool size_ok = true;
     for (int a = 0; a < 2; ++a) {
       if (size[a] > kMaxSizeLog2) {
-        res.diagnostics.push_back(node_diag(
-            g, node, "params.outputsize",
-            "output size 2^" + std::to_string(size[a]) + " = " +
-                std::to_string(1ll << std::min(size[a], 40)) +
-                " pixels is over the limit of 8192 (2^13)"));
+        res.diagnostics.push_back(node_diag(g, node, "params.outputsize",
+                                            "output size 2^" + std::to_string(size[a]) + " = " +
+                                                std::to_string(1ll << std::min(size[a], 40)) +
+                                                " pixels is over the limit of 8192 (2^13)"));
         size_ok = false;
         break;
       }
@@ -402,7 +413,8 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     d.graph = g.name;
     d.message = "graph needs about " + std::to_string(estimated >> 20) +
                 " MiB of images, over the memory budget of " +
-                std::to_string(opts.memory_budget >> 20) + " MiB (use a smaller size or raise the budget)";
+                std::to_string(opts.memory_budget >> 20) +
+                " MiB (use a smaller size or raise the budget)";
     res.diagnostics.push_back(d);
     res.failed = n;
     return res;
@@ -440,14 +452,28 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     if (!fn) {
       res.diagnostics.push_back(node_diag(
           g, node, "type",
-          node.custom_def ? "node type '" + node.type + "' is not in the catalog and cannot be executed"
-                          : "node type '" + node.type + "' has no implementation"));
+          node.custom_def
+              ? "node type '" + node.type + "' is not in the catalog and cannot be executed"
+              : "node type '" + node.type + "' has no implementation"));
       ++res.failed;
       continue;
     }
-    NodeContext ctx{node, def, opts, p.params, {}, p.out_channels, r.width, r.height,
-                    r.width_log2, r.height_log2, p.seed, p.tiling, types.mode[i] == PortType::Color,
-                    pool, {}, &res.diagnostics};
+    NodeContext ctx{node,
+                    def,
+                    opts,
+                    p.params,
+                    {},
+                    p.out_channels,
+                    r.width,
+                    r.height,
+                    r.width_log2,
+                    r.height_log2,
+                    p.seed,
+                    p.tiling,
+                    types.mode[i] == PortType::Color,
+                    pool,
+                    {},
+                    &res.diagnostics};
     std::vector<ImagePtr> held;  // conformed inputs kept alive for the call
     for (size_t k = 0; k < def.inputs.size(); ++k) {
       int src = p.input_src[k];
@@ -466,10 +492,9 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
       fn(ctx);
       for (size_t k = 0; k < ctx.outputs.size(); ++k) {
         if (!ctx.outputs[k])
-          internal_fail(("node '" + def.name + "' produced no image for output " +
-                         std::to_string(k))
-                            .c_str(),
-                        __FILE__, __LINE__);
+          internal_fail(
+              ("node '" + def.name + "' produced no image for output " + std::to_string(k)).c_str(),
+              __FILE__, __LINE__);
         if (p.format <= 1) ctx.outputs[k] = clamped(ctx.outputs[k], pool);
       }
     } catch (const UserError& e) {

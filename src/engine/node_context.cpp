@@ -7,8 +7,9 @@ namespace mm {
 const Value& NodeContext::param(std::string_view name) const {
   for (size_t k = 0; k < def.params.size(); ++k)
     if (def.params[k].name == name) return params[k];
-  internal_fail(("node '" + def.name + "' has no catalog parameter '" + std::string(name) + "'").c_str(),
-                __FILE__, __LINE__);
+  internal_fail(
+      ("node '" + def.name + "' has no catalog parameter '" + std::string(name) + "'").c_str(),
+      __FILE__, __LINE__);
 }
 
 namespace {
@@ -23,16 +24,36 @@ const T& get_as(const NodeContext& c, std::string_view name) {
 }
 }  // namespace
 
-float NodeContext::f(std::string_view n) const { return get_as<float>(*this, n); }
-Float2 NodeContext::f2(std::string_view n) const { return get_as<Float2>(*this, n); }
-Float3 NodeContext::f3(std::string_view n) const { return get_as<Float3>(*this, n); }
-Float4 NodeContext::f4(std::string_view n) const { return get_as<Float4>(*this, n); }
-int NodeContext::i(std::string_view n) const { return get_as<int32_t>(*this, n); }
-Int2 NodeContext::i2(std::string_view n) const { return get_as<Int2>(*this, n); }
-bool NodeContext::b(std::string_view n) const { return get_as<bool>(*this, n); }
-const std::string& NodeContext::s(std::string_view n) const { return get_as<std::string>(*this, n); }
-const Gradient& NodeContext::gradient(std::string_view n) const { return get_as<Gradient>(*this, n); }
-const Curve& NodeContext::curve(std::string_view n) const { return get_as<Curve>(*this, n); }
+float NodeContext::f(std::string_view n) const {
+  return get_as<float>(*this, n);
+}
+Float2 NodeContext::f2(std::string_view n) const {
+  return get_as<Float2>(*this, n);
+}
+Float3 NodeContext::f3(std::string_view n) const {
+  return get_as<Float3>(*this, n);
+}
+Float4 NodeContext::f4(std::string_view n) const {
+  return get_as<Float4>(*this, n);
+}
+int NodeContext::i(std::string_view n) const {
+  return get_as<int32_t>(*this, n);
+}
+Int2 NodeContext::i2(std::string_view n) const {
+  return get_as<Int2>(*this, n);
+}
+bool NodeContext::b(std::string_view n) const {
+  return get_as<bool>(*this, n);
+}
+const std::string& NodeContext::s(std::string_view n) const {
+  return get_as<std::string>(*this, n);
+}
+const Gradient& NodeContext::gradient(std::string_view n) const {
+  return get_as<Gradient>(*this, n);
+}
+const Curve& NodeContext::curve(std::string_view n) const {
+  return get_as<Curve>(*this, n);
+}
 
 const Image* NodeContext::input(std::string_view slot) const {
   int k = def.input_index(slot);

@@ -21,16 +21,16 @@ struct NodeContext {
   const Node& node;
   const NodeDef& def;
   const EvalOptions& options;
-  const std::vector<Value>& params;     // resolved, one per def.params (constants or defaults)
-  std::vector<const Image*> inputs;     // one per def.inputs; nullptr when unconnected
-  std::vector<int> output_channels;     // one per def.outputs: 1 (gray) or 4 (color)
-  int width = 0, height = 0;            // output size in pixels
+  const std::vector<Value>& params;  // resolved, one per def.params (constants or defaults)
+  std::vector<const Image*> inputs;  // one per def.inputs; nullptr when unconnected
+  std::vector<int> output_channels;  // one per def.outputs: 1 (gray) or 4 (color)
+  int width = 0, height = 0;         // output size in pixels
   int width_log2 = 0, height_log2 = 0;
-  uint32_t seed = 0;                    // resolved random seed
-  int tiling = 3;                       // 0 none, 1 horizontal, 2 vertical, 3 both
-  bool color = true;                    // the node's variant mode
+  uint32_t seed = 0;  // resolved random seed
+  int tiling = 3;     // 0 none, 1 horizontal, 2 vertical, 3 both
+  bool color = true;  // the node's variant mode
   ThreadPool& pool;
-  std::vector<ImagePtr> outputs;        // to fill, one per def.outputs
+  std::vector<ImagePtr> outputs;  // to fill, one per def.outputs
   Diagnostics* warnings = nullptr;
 
   // Parameter access by name (once per execution, not per pixel). Fails with an internal error

@@ -16,7 +16,8 @@ std::map<std::string, NodeFn, std::less<>>& registry() {
 
 bool register_node_impl(std::string_view name, NodeFn fn) {
   auto [it, fresh] = registry().emplace(std::string(name), fn);
-  if (!fresh) internal_fail(("node implemented twice: " + std::string(name)).c_str(), __FILE__, __LINE__);
+  if (!fresh)
+    internal_fail(("node implemented twice: " + std::string(name)).c_str(), __FILE__, __LINE__);
   return true;
 }
 

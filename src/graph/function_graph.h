@@ -40,7 +40,7 @@ enum class FxNodeKind : uint8_t { Quadrant, Switch, Iterate };
 struct FxNode {
   FxNodeKind kind = FxNodeKind::Quadrant;
   std::map<std::string, std::shared_ptr<const FunctionGraph>> dynamic;  // param -> function
-  std::map<std::string, Value> params;                                   // constant params
+  std::map<std::string, Value> params;                                  // constant params
   std::vector<int> children;  // by output slot (output0..3); -1 where unconnected
   bool operator==(const FxNode& o) const;
 };

@@ -166,8 +166,7 @@ std::string canonical_usage(std::string_view usage) {
 
 bool is_pbr_usage(std::string_view usage) {
   auto u = canonical_usage(usage);
-  return u == "baseColor" || u == "normal" || u == "roughness" || u == "metallic" ||
-         u == "height";
+  return u == "baseColor" || u == "normal" || u == "roughness" || u == "metallic" || u == "height";
 }
 
 std::string output_file_stem(const Node& out) {

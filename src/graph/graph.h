@@ -25,7 +25,7 @@ struct Connection {
 struct Param {
   Value value;
   std::shared_ptr<const FunctionGraph> function;  // dynamic value when set
-  std::optional<Inherit> inherit;                  // unset: the catalog's default
+  std::optional<Inherit> inherit;                 // unset: the catalog's default
 
   bool operator==(const Param& o) const;
 };

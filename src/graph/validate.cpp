@@ -8,7 +8,9 @@ namespace mm {
 
 namespace {
 
-std::string quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string quote(std::string_view s) {
+  return "'" + std::string(s) + "'";
+}
 
 struct Checker {
   const Graph& g;
@@ -69,11 +71,11 @@ struct Checker {
         decided = true;
         first_slot = port.name;
       } else if (*t != mode && report) {
-        std::string why = first_slot.empty()
-                              ? "the node is in " + std::string(port_type_name(mode)) +
-                                    " mode (parameter " + def->mode_param + ")"
-                              : "input " + quote(first_slot) + " is " +
-                                    std::string(port_type_name(mode));
+        std::string why =
+            first_slot.empty()
+                ? "the node is in " + std::string(port_type_name(mode)) + " mode (parameter " +
+                      def->mode_param + ")"
+                : "input " + quote(first_slot) + " is " + std::string(port_type_name(mode));
         err(n.id, "inputs." + port.name,
             "gray/color mismatch: " + quote(it->second.node) + " gives " +
                 std::string(port_type_name(*t)) + " but " + why);
@@ -82,8 +84,7 @@ struct Checker {
     types.mode[i] = mode;
     auto& outs = types.outputs[i];
     outs.clear();
-    for (const auto& o : def->outputs)
-      outs.push_back(o.type == PortType::Variant ? mode : o.type);
+    for (const auto& o : def->outputs) outs.push_back(o.type == PortType::Variant ? mode : o.type);
   }
 
   void check_inputs(int i, const std::map<std::string, int>& idx) {
@@ -131,7 +132,8 @@ struct Checker {
     }
     for (const auto& port : def->inputs)
       if (port.required && !n.inputs.count(port.name))
-        err(n.id, "inputs." + port.name, "required input " + quote(port.name) + " is not connected");
+        err(n.id, "inputs." + port.name,
+            "required input " + quote(port.name) + " is not connected");
   }
 
   void check_params(const Node& n, const NodeDef& def) {
@@ -184,7 +186,8 @@ struct Checker {
       const Node& node = g.nodes[i];
       if (node.id.empty()) err("#" + std::to_string(i), "id", "node without an id");
       auto [it, fresh] = idx.emplace(node.id, i);
-      if (!fresh) err(node.id, "id", "duplicate node id (also node #" + std::to_string(it->second) + ")");
+      if (!fresh)
+        err(node.id, "id", "duplicate node id (also node #" + std::to_string(it->second) + ")");
       const NodeDef* def = node_def(node, cat);
       if (!def) {
         err(node.id, "type", "unknown node type " + quote(node.type));
@@ -235,8 +238,9 @@ void check_param_value(const ParamDef& def, const Value& v, Diagnostics& out) {
     out.push_back(std::move(d));
   };
   if (type_of(v) != def.type) {
-    add(Severity::Error, "wrong value type: got " + describe(v) + ", expected " +
-                             (def.is_enum() ? std::string("enum") : std::string(type_name(def.type))));
+    add(Severity::Error,
+        "wrong value type: got " + describe(v) + ", expected " +
+            (def.is_enum() ? std::string("enum") : std::string(type_name(def.type))));
     return;
   }
   if (def.is_enum()) {

@@ -30,8 +30,12 @@ void input_node(NodeContext& c, bool color) {
   }
 }
 
-void input_color(NodeContext& c) { input_node(c, true); }
-void input_grayscale(NodeContext& c) { input_node(c, false); }
+void input_color(NodeContext& c) {
+  input_node(c, true);
+}
+void input_grayscale(NodeContext& c) {
+  input_node(c, false);
+}
 
 void output_node(NodeContext& c) {
   const Image* in = c.inputs[0];
