@@ -21,6 +21,9 @@ struct DiffResult {
   double mean_diff = 0.0;
   double fraction_over = 0.0;  // fraction of pixels over `fail`
   int worst_x = 0, worst_y = 0;
+  // What was compared, for the summary.
+  int a_width = 0, a_height = 0, b_width = 0, b_height = 0;
+  DiffThresholds thresholds;
   std::string summary() const;
 };
 
