@@ -1,6 +1,8 @@
 #include "core/image.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/diagnostic.h"
 
@@ -9,9 +11,36 @@ namespace mm {
 Image::Image(int width, int height, int channels) : Image(width, height, channels, 0.f) {}
 
 Image::Image(int width, int height, int channels, float fill)
-    : w_(width), h_(height), c_(channels) {
+    : Image(uninitialized(width, height, channels)) {
+  std::fill(px_.get(), px_.get() + n_, fill);
+}
+
+Image Image::uninitialized(int width, int height, int channels) {
   MM_INTERNAL_ASSERT(width > 0 && height > 0 && (channels == 1 || channels == 4));
-  px_.assign(static_cast<size_t>(width) * height * channels, fill);
+  Image img;
+  img.w_ = width;
+  img.h_ = height;
+  img.c_ = channels;
+  img.n_ = static_cast<size_t>(width) * height * channels;
+  img.px_.reset(new float[img.n_]);  // default-initialized: no zeroing pass
+  return img;
+}
+
+Image::Image(const Image& o) : w_(o.w_), h_(o.h_), c_(o.c_), n_(o.n_) {
+  if (n_) {
+    px_.reset(new float[n_]);
+    std::memcpy(px_.get(), o.px_.get(), n_ * sizeof(float));
+  }
+}
+
+Image& Image::operator=(const Image& o) {
+  if (this != &o) *this = Image(o);
+  return *this;
+}
+
+bool Image::operator==(const Image& o) const {
+  return w_ == o.w_ && h_ == o.h_ && c_ == o.c_ &&
+         (n_ == 0 || std::memcmp(px_.get(), o.px_.get(), n_ * sizeof(float)) == 0);
 }
 
 const float* Image::at_wrap(int x, int y) const {

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace mm {
@@ -13,30 +14,50 @@ class Image {
   Image() = default;
   Image(int width, int height, int channels);  // zero-filled
   Image(int width, int height, int channels, float fill);
+  // Contents left uninitialized: for outputs that a node overwrites completely (saves a pass).
+  static Image uninitialized(int width, int height, int channels);
+
+  Image(const Image& o);
+  Image& operator=(const Image& o);
+  Image(Image&& o) noexcept { swap(o); }
+  Image& operator=(Image&& o) noexcept {
+    Image tmp(std::move(o));
+    swap(tmp);
+    return *this;
+  }
+  void swap(Image& o) noexcept {
+    std::swap(w_, o.w_);
+    std::swap(h_, o.h_);
+    std::swap(c_, o.c_);
+    std::swap(n_, o.n_);
+    std::swap(px_, o.px_);
+  }
 
   int width() const { return w_; }
   int height() const { return h_; }
   int channels() const { return c_; }
   bool is_color() const { return c_ == 4; }
-  bool empty() const { return px_.empty(); }
+  bool empty() const { return n_ == 0; }
   size_t pixel_count() const { return static_cast<size_t>(w_) * h_; }
-  size_t size() const { return px_.size(); }  // floats
-  size_t bytes() const { return px_.size() * sizeof(float); }
+  size_t size() const { return n_; }  // floats
+  size_t bytes() const { return n_ * sizeof(float); }
 
-  float* data() { return px_.data(); }
-  const float* data() const { return px_.data(); }
-  float* row(int y) { return px_.data() + static_cast<size_t>(y) * w_ * c_; }
-  const float* row(int y) const { return px_.data() + static_cast<size_t>(y) * w_ * c_; }
+  float* data() { return px_.get(); }
+  const float* data() const { return px_.get(); }
+  float* row(int y) { return px_.get() + static_cast<size_t>(y) * w_ * c_; }
+  const float* row(int y) const { return px_.get() + static_cast<size_t>(y) * w_ * c_; }
   float* at(int x, int y) { return row(y) + static_cast<size_t>(x) * c_; }
   const float* at(int x, int y) const { return row(y) + static_cast<size_t>(x) * c_; }
   // Wrapping access (any x, y).
   const float* at_wrap(int x, int y) const;
 
-  bool operator==(const Image& o) const = default;
+  // Same size, channels and bit-identical pixels.
+  bool operator==(const Image& o) const;
 
  private:
   int w_ = 0, h_ = 0, c_ = 0;
-  std::vector<float> px_;
+  size_t n_ = 0;
+  std::unique_ptr<float[]> px_;
 };
 
 using ImagePtr = std::shared_ptr<const Image>;

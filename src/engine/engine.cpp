@@ -474,17 +474,17 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
                     pool,
                     {},
                     &res.diagnostics};
-    std::vector<ImagePtr> held;  // conformed inputs kept alive for the call
     for (size_t k = 0; k < def.inputs.size(); ++k) {
       int src = p.input_src[k];
       if (src < 0) {
         ctx.inputs.push_back(nullptr);
+        ctx.input_refs.push_back(nullptr);
         continue;
       }
       const ImagePtr& img = res.nodes[src].outputs.at(p.input_out[k]);
       PortType pt = def.inputs[k].type == PortType::Variant ? types.mode[i] : def.inputs[k].type;
-      held.push_back(conform(img, r.width, r.height, pt == PortType::Gray ? 1 : 4));
-      ctx.inputs.push_back(held.back().get());
+      ctx.input_refs.push_back(conform(img, r.width, r.height, pt == PortType::Gray ? 1 : 4));
+      ctx.inputs.push_back(ctx.input_refs.back().get());
     }
     ctx.outputs.resize(def.outputs.size());
     auto t0 = clock::now();

@@ -69,6 +69,14 @@ Image& NodeContext::new_output(int index) {
   return ref;
 }
 
+Image& NodeContext::new_output_uninit(int index) {
+  MM_INTERNAL_ASSERT(index >= 0 && index < static_cast<int>(outputs.size()));
+  auto img = std::make_shared<Image>(Image::uninitialized(width, height, output_channels[index]));
+  Image& ref = *img;
+  outputs[index] = std::move(img);
+  return ref;
+}
+
 void NodeContext::set_output(int index, ImagePtr img) {
   MM_INTERNAL_ASSERT(index >= 0 && index < static_cast<int>(outputs.size()));
   outputs[index] = std::move(img);

@@ -49,10 +49,17 @@ struct NodeContext {
 
   const Image* input(std::string_view slot) const;  // nullptr when unconnected
 
-  // Allocates output `index` at the node's size with its resolved channel count.
+  // Allocates output `index` at the node's size with its resolved channel count, zero-filled.
   Image& new_output(int index = 0);
+  // Same, uninitialized: only for implementations that write every pixel (saves a pass).
+  Image& new_output_uninit(int index = 0);
   // Sets output `index` to an existing image (pass-through without a copy).
   void set_output(int index, ImagePtr img);
+  // Shared handle of input k (for pass-through nodes); null when unconnected.
+  ImagePtr input_ref(int k) const {
+    return k < static_cast<int>(input_refs.size()) ? input_refs[k] : nullptr;
+  }
+  std::vector<ImagePtr> input_refs;  // filled by the engine, parallel to `inputs`
 
   void warn(std::string field, std::string message) const;
   // Fails the node with a user-facing reason (caught by the engine, reported with the node id).

@@ -40,7 +40,7 @@ void input_grayscale(NodeContext& c) {
 void output_node(NodeContext& c) {
   const Image* in = c.inputs[0];
   if (!in) c.fail("inputs.inputNodeOutput", "output node has no input connected");
-  c.set_output(0, std::make_shared<Image>(*in));
+  c.set_output(0, c.input_ref(0));  // no copy
 }
 
 }  // namespace

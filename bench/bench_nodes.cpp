@@ -1,0 +1,141 @@
+// Per-node benchmarks: every implemented atomic node at 512² and 2048² on random inputs, against
+// a plain memory copy of the same bytes (the node's output size) done with the same thread pool.
+// Radius benchmarks show that blurs cost O(1) per pixel in their radius.
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <map>
+#include <memory>
+
+#include "catalog/catalog.h"
+#include "core/hash.h"
+#include "core/thread_pool.h"
+#include "engine/engine.h"
+#include "engine/node_context.h"
+#include "engine/node_registry.h"
+
+namespace mm {
+namespace {
+
+std::shared_ptr<Image> random_image(int size, int channels, uint64_t seed) {
+  auto img = std::make_shared<Image>(size, size, channels);
+  float* p = img->data();
+  for (size_t i = 0; i < img->size(); ++i) p[i] = hash_float(seed, i);
+  return img;
+}
+
+// Runs one node implementation directly (no engine overhead) with default parameters, except
+// those given in `overrides`.
+void run_node(benchmark::State& state, const std::string& name,
+              const std::map<std::string, Value>& overrides = {}) {
+  const Catalog& cat = Catalog::builtin();
+  const NodeDef* def = cat.find(name);
+  NodeFn fn = find_node_impl(name);
+  if (!def || !fn) {
+    state.SkipWithError("node not available");
+    return;
+  }
+  const int size = static_cast<int>(state.range(0));
+  bool color = def->variant_default == PortType::Color;
+  std::vector<Value> params;
+  for (const auto& p : def->params) {
+    auto it = overrides.find(p.name);
+    params.push_back(it != overrides.end() ? it->second : p.default_value);
+    if (p.name == def->mode_param && std::holds_alternative<bool>(params.back()))
+      color = std::get<bool>(params.back());
+  }
+  std::vector<std::shared_ptr<Image>> held;
+  std::vector<const Image*> inputs;
+  for (size_t k = 0; k < def->inputs.size(); ++k) {
+    PortType t = def->inputs[k].type == PortType::Variant ? (color ? PortType::Color : PortType::Gray)
+                                                           : def->inputs[k].type;
+    held.push_back(random_image(size, t == PortType::Gray ? 1 : 4, 17 + k));
+    inputs.push_back(held.back().get());
+  }
+  std::vector<int> channels;
+  for (const auto& o : def->outputs) {
+    PortType t = o.type == PortType::Variant ? (color ? PortType::Color : PortType::Gray) : o.type;
+    channels.push_back(t == PortType::Gray ? 1 : 4);
+  }
+  Node node;
+  node.id = "bench";
+  node.type = name;
+  EvalOptions opts;
+  ImagePtr bitmap = random_image(size, 4, 99);
+  opts.load_resource = [bitmap](const std::string&) { return bitmap; };
+  ThreadPool& pool = ThreadPool::global();
+  int log2 = 0;
+  while ((1 << log2) < size) ++log2;
+  uint64_t bytes = 0;
+  for (auto _ : state) {
+    NodeContext ctx{node, *def, opts, params, inputs, channels, size, size, log2, log2, 0, 3,
+                    color, pool, {}, nullptr};
+    ctx.outputs.resize(def->outputs.size());
+    fn(ctx);
+    bytes = 0;
+    for (const auto& o : ctx.outputs) bytes += o->bytes();
+    benchmark::DoNotOptimize(ctx.outputs.front()->data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
+  state.counters["channels"] = channels.empty() ? 0 : channels.front();
+}
+
+// The baseline: copying the bytes of a `channels`-channel image of the benchmark size.
+void BM_memcpy(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const int channels = static_cast<int>(state.range(1));
+  size_t n = static_cast<size_t>(size) * size * channels;
+  std::vector<float> src(n, 0.5f);
+  ThreadPool& pool = ThreadPool::global();
+  for (auto _ : state) {
+    // A fresh destination per iteration, as a node allocates its output.
+    std::unique_ptr<float[]> dst(new float[n]);  // uninitialized, like a node output
+    pool.parallel_for(
+        size,
+        [&](int64_t a, int64_t b) {
+          size_t row = static_cast<size_t>(size) * channels;
+          std::memcpy(dst.get() + a * row, src.data() + a * row, (b - a) * row * sizeof(float));
+        },
+        1);
+    benchmark::DoNotOptimize(dst.get());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(n * sizeof(float)) * state.iterations());
+}
+BENCHMARK(BM_memcpy)->ArgsProduct({{512, 2048}, {1, 4}})->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void register_node_benchmarks() {
+  for (const auto& def : Catalog::builtin().nodes()) {
+    if (def->kind != NodeKind::Atomic || !find_node_impl(def->name)) continue;
+    std::string name = def->name;
+    benchmark::RegisterBenchmark(("BM_node/" + name).c_str(),
+                                 [name](benchmark::State& s) { run_node(s, name); })
+        ->Arg(512)
+        ->Arg(2048)
+        ->Unit(benchmark::kMicrosecond)
+        ->UseRealTime();
+  }
+  // Radius independence of the blurs.
+  for (const char* name : {"blur", "dirmotionblur"}) {
+    if (!find_node_impl(name)) continue;
+    for (float r : {1.f, 8.f, 64.f}) {
+      std::string n = name;
+      benchmark::RegisterBenchmark(
+          ("BM_radius/" + n + "/intensity:" + std::to_string(int(r))).c_str(),
+          [n, r](benchmark::State& s) {
+            std::map<std::string, Value> o{{"intensity", r}};
+            if (n == "dirmotionblur") o["mblurangle"] = 0.1f;
+            run_node(s, n, o);
+          })
+          ->Arg(512)
+          ->Unit(benchmark::kMicrosecond)
+          ->UseRealTime();
+    }
+  }
+}
+
+}  // namespace
+
+// Called from main (after static initialization registered the node implementations).
+void register_bench_nodes() { register_node_benchmarks(); }
+
+}  // namespace mm

@@ -1,0 +1,18 @@
+// Benchmark entry point: benchmarks that depend on the catalog and the node registry are
+// registered here, after static initialization.
+#include <benchmark/benchmark.h>
+
+namespace mm {
+void register_bench_nodes();
+void register_bench_engine();
+}  // namespace mm
+
+int main(int argc, char** argv) {
+  mm::register_bench_nodes();
+  mm::register_bench_engine();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
