@@ -1,0 +1,140 @@
+#pragma once
+// Helpers for node tests: build a tiny graph (graph inputs bound to images the test builds, one
+// node under test) and evaluate it with the engine.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "core/value.h"
+#include "engine/engine.h"
+#include "graph/graph.h"
+
+namespace mm::test {
+
+inline Image solid(int w, int h, std::vector<float> px) {
+  const int ch = static_cast<int>(px.size());
+  Image img(w, h, ch);
+  for (size_t i = 0; i < img.pixel_count(); ++i)
+    for (int k = 0; k < ch; ++k) img.data()[i * ch + k] = px[k];
+  return img;
+}
+
+// Image whose pixel (x, y) is fn(x, y) (gray) or fn(x, y, k) per channel.
+inline Image gray_image(int w, int h, const std::function<float(int, int)>& fn) {
+  Image img(w, h, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) *img.at(x, y) = fn(x, y);
+  return img;
+}
+inline Image color_image(int w, int h, const std::function<float(int, int, int)>& fn) {
+  Image img(w, h, 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 0; k < 4; ++k) img.at(x, y)[k] = fn(x, y, k);
+  return img;
+}
+
+// Shifts an image by (dx, dy) pixels with wrap-around: out(x, y) = in(x - dx, y - dy).
+inline Image shift_wrap(const Image& in, int dx, int dy) {
+  Image out(in.width(), in.height(), in.channels());
+  for (int y = 0; y < in.height(); ++y)
+    for (int x = 0; x < in.width(); ++x) {
+      const float* s = in.at_wrap(x - dx, y - dy);
+      for (int k = 0; k < in.channels(); ++k) out.at(x, y)[k] = s[k];
+    }
+  return out;
+}
+
+// One node under test with its inputs bound to images, evaluated at the size of the images
+// (or 2^size_log2 when no image is given).
+struct NodeRun {
+  std::string type;
+  std::map<std::string, Value> params;
+  std::map<std::string, Image> inputs;     // slot -> image (gray: 1 channel, color: 4)
+  std::map<std::string, Inherit> inherit;  // explicit inheritance per parameter
+  int format = 3;                          // graph format: float32 unless a test says so
+  int size_log2 = 3;
+  int tiling = 3;
+
+  // Evaluates; fails the test (and returns an empty image) when the node does not run.
+  Image run(Diagnostics* diags = nullptr) const {
+    Graph g;
+    g.name = "test";
+    g.base_params["format"] = Param{Value{int32_t{format}}, nullptr, std::nullopt};
+    g.base_params["tiling"] = Param{Value{int32_t{tiling}}, nullptr, std::nullopt};
+    EvalOptions opts;
+    int lw = size_log2, lh = size_log2;
+    Node n;
+    n.id = "n";
+    n.type = type;
+    for (const auto& [slot, img] : inputs) {
+      Node in;
+      in.id = "in_" + slot;
+      in.type = img.channels() == 1 ? "input_grayscale" : "input_color";
+      in.params["identifier"] = Param{Value{slot}, nullptr, std::nullopt};
+      g.nodes.push_back(in);
+      n.inputs[slot] = Connection{in.id, ""};
+      opts.inputs[slot] = std::make_shared<Image>(img);
+      lw = 0;
+      while ((1 << lw) < img.width()) ++lw;
+      lh = 0;
+      while ((1 << lh) < img.height()) ++lh;
+    }
+    for (const auto& [name, v] : params) {
+      Param p{v, nullptr, std::nullopt};
+      if (auto it = inherit.find(name); it != inherit.end()) p.inherit = it->second;
+      n.params[name] = p;
+    }
+    g.nodes.push_back(n);
+    opts.size_log2 = Int2{lw, lh};
+    Engine engine;
+    EvalResult r = engine.evaluate(g, opts);
+    if (diags) *diags = r.diagnostics;
+    if (!diags) {
+      EXPECT_TRUE(r.ok()) << to_string(r.diagnostics);
+    }
+    ImagePtr img = r.image(g, "n");
+    if (!img) {
+      if (!diags) ADD_FAILURE() << "node produced no image: " << to_string(r.diagnostics);
+      return Image();
+    }
+    return *img;
+  }
+};
+
+// Expects every pixel of `img` to equal `px` (channel by channel) within `tol`.
+inline void expect_all(const Image& img, std::vector<float> px, float tol = 1e-5f) {
+  ASSERT_FALSE(img.empty());
+  ASSERT_EQ(img.channels(), static_cast<int>(px.size()));
+  int bad = 0;
+  for (size_t i = 0; i < img.pixel_count() && bad < 3; ++i)
+    for (int k = 0; k < img.channels(); ++k)
+      if (!(std::abs(img.data()[i * px.size() + k] - px[k]) <= tol)) {
+        ADD_FAILURE() << "pixel " << i << " channel " << k << ": " << img.data()[i * px.size() + k]
+                      << " != " << px[k];
+        ++bad;
+        break;
+      }
+}
+
+inline void expect_px(const Image& img, int x, int y, std::vector<float> px, float tol = 1e-5f) {
+  ASSERT_FALSE(img.empty());
+  ASSERT_EQ(img.channels(), static_cast<int>(px.size()));
+  for (int k = 0; k < img.channels(); ++k)
+    EXPECT_NEAR(img.at(x, y)[k], px[k], tol) << "at (" << x << ", " << y << ") channel " << k;
+}
+
+inline float max_abs_diff(const Image& a, const Image& b) {
+  EXPECT_EQ(a.size(), b.size());
+  float m = 0.f;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    m = std::max(m, std::abs(a.data()[i] - b.data()[i]));
+  return m;
+}
+
+}  // namespace mm::test
