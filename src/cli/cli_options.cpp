@@ -1,0 +1,220 @@
+// The option table of every multimat subcommand.
+//
+// To add an option:
+//   1. add a field (with its default) to CliOptions in cli_options.h;
+//   2. add one row below: names (short and/or long), the value placeholder ("" for a flag), a
+//      one-line help, the subcommands it applies to ({} = all), and a setter that parses the
+//      string (use parse_int_option / parse_float_option, or throw UsageError naming the option).
+// Help (`multimat <cmd> --help`) and parsing are generated from this table; an option given to
+// a subcommand it does not apply to is a usage error.
+#include "cli/cli_options.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "cli/cli.h"
+
+namespace mm {
+
+namespace {
+
+const std::vector<CliOption>& build_table() {
+  static const std::vector<CliOption> table = {
+      {{"-h", "--help"},
+       "",
+       "show help for the command and exit",
+       {},
+       [](CliOptions& o, const std::string&) { o.help = true; }},
+      {{"--version"},
+       "",
+       "print the version and exit",
+       {},
+       [](CliOptions& o, const std::string&) { o.version = true; }},
+      {{"-q", "--quiet"},
+       "",
+       "no progress output, even on a terminal",
+       {},
+       [](CliOptions& o, const std::string&) { o.quiet = true; }},
+
+      {{"-g", "--graph"},
+       "NAME",
+       "the graph to use when the file holds several",
+       {"render", "validate", "convert"},
+       [](CliOptions& o, const std::string& v) { o.graph = v; }},
+      {{"-o", "--output"},
+       "PATH",
+       "render: output directory (created if missing); diff: difference image written on failure",
+       {"render", "diff"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --output: empty path");
+         o.output = v;
+       }},
+      {{"-s", "--size"},
+       "N",
+       "output size in pixels, a power of two from 1 to 8192 (default: the graph's, else 512)",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         int64_t n = parse_int_option("--size", v, 1, INT64_MAX);
+         if (n > 8192)
+           throw UsageError("option --size: " + v + " is over the limit of 8192 pixels");
+         if ((n & (n - 1)) != 0)
+           throw UsageError("option --size: " + v + " is not a power of two (e.g. 256, 512, 1024)");
+         o.size = static_cast<int>(n);
+       }},
+      {{"--seed"},
+       "N",
+       "random seed (default 0)",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         o.seed = static_cast<uint32_t>(parse_int_option("--seed", v, 0, UINT32_MAX));
+       }},
+      {{"-i", "--input"},
+       "NAME=FILE",
+       "bind graph image input NAME to a PNG or EXR file (repeatable)",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         auto eq = v.find('=');
+         if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
+           throw UsageError("option --input: expected NAME=FILE, got '" + v + "'");
+         std::string name = v.substr(0, eq);
+         for (const auto& [n, f] : o.inputs)
+           if (n == name) throw UsageError("option --input: input '" + name + "' bound twice");
+         o.inputs.emplace_back(name, v.substr(eq + 1));
+       }},
+      {{"-j", "--threads"},
+       "N",
+       "worker threads (default: all hardware threads)",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         o.threads = static_cast<int>(parse_int_option("--threads", v, 1, 1024));
+       }},
+      {{"--memory-budget"},
+       "MIB",
+       "refuse graphs whose images need more than MIB MiB (default 8192)",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         o.memory_budget_mib =
+             static_cast<uint64_t>(parse_int_option("--memory-budget", v, 1, int64_t(1) << 30));
+       }},
+      {{"-f", "--format"},
+       "FMT",
+       "output file format: png8 (default), png16 or exr",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         if (v != "png8" && v != "png16" && v != "exr")
+           throw UsageError("option --format: '" + v + "' is not one of png8, png16, exr");
+         o.format = v;
+       }},
+
+      {{"--json"},
+       "",
+       "print the catalog as JSON",
+       {"catalog"},
+       [](CliOptions& o, const std::string&) { o.json = true; }},
+
+      {{"--fail"},
+       "T",
+       "per-pixel difference (max over channels) that counts as a failing pixel (default 1/255)",
+       {"diff"},
+       [](CliOptions& o, const std::string& v) {
+         o.diff.fail = static_cast<float>(parse_float_option("--fail", v, 0, 1e30));
+       }},
+      {{"--fail-fraction"},
+       "F",
+       "fraction of pixels allowed over --fail (default 0)",
+       {"diff"},
+       [](CliOptions& o, const std::string& v) {
+         o.diff.fail_fraction = static_cast<float>(parse_float_option("--fail-fraction", v, 0, 1));
+       }},
+      {{"--hard"},
+       "H",
+       "difference no pixel may exceed (default 4/255)",
+       {"diff"},
+       [](CliOptions& o, const std::string& v) {
+         o.diff.hard = static_cast<float>(parse_float_option("--hard", v, 0, 1e30));
+       }},
+  };
+  return table;
+}
+
+}  // namespace
+
+bool CliOption::applies_to(const std::string& command) const {
+  return commands.empty() || std::find(commands.begin(), commands.end(), command) != commands.end();
+}
+
+const std::vector<CliOption>& cli_option_table() {
+  return build_table();
+}
+
+const CliOption* find_cli_option(const std::string& name) {
+  for (const auto& opt : cli_option_table())
+    for (const auto& n : opt.names)
+      if (n == name) return &opt;
+  return nullptr;
+}
+
+int64_t parse_int_option(const std::string& option, const std::string& value, int64_t min,
+                         int64_t max) {
+  errno = 0;
+  char* end = nullptr;
+  long long v = std::strtoll(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || errno == ERANGE)
+    throw UsageError("option " + option + ": '" + value + "' is not an integer");
+  if (v < min || v > max)
+    throw UsageError("option " + option + ": " + value + " is outside " + std::to_string(min) +
+                     ".." + std::to_string(max));
+  return v;
+}
+
+double parse_float_option(const std::string& option, const std::string& value, double min,
+                          double max) {
+  char* end = nullptr;
+  double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(v))
+    throw UsageError("option " + option + ": '" + value + "' is not a number");
+  if (v < min || v > max) throw UsageError("option " + option + ": " + value + " is out of range");
+  return v;
+}
+
+void parse_cli_args(const std::string& command, int argc, char** argv, int first, CliOptions& out) {
+  out.command = command;
+  bool options_done = false;
+  for (int i = first; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (options_done || arg.size() < 2 || arg[0] != '-') {
+      out.positional.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      options_done = true;
+      continue;
+    }
+    std::string name = arg, value;
+    bool inline_value = false;
+    if (arg.rfind("--", 0) == 0) {
+      if (auto eq = arg.find('='); eq != std::string::npos) {
+        name = arg.substr(0, eq);
+        value = arg.substr(eq + 1);
+        inline_value = true;
+      }
+    }
+    const CliOption* opt = find_cli_option(name);
+    if (!opt)
+      throw UsageError("unknown option '" + name + "'" +
+                       (command.empty() ? "" : " (see 'multimat " + command + " --help')"));
+    if (!opt->applies_to(command))
+      throw UsageError("option '" + name + "' does not apply to '" + command + "'");
+    if (opt->value.empty()) {
+      if (inline_value) throw UsageError("option '" + name + "' takes no value");
+    } else if (!inline_value) {
+      if (i + 1 >= argc) throw UsageError("option '" + name + "' needs a value " + opt->value);
+      value = argv[++i];
+    }
+    opt->set(out, value);
+  }
+}
+
+}  // namespace mm

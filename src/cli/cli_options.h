@@ -1,0 +1,65 @@
+#pragma once
+// Options of all multimat subcommands, parsed into one struct from one declarative table
+// (cli_options.cpp; see the comment at its top for how to add an option).
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/image_diff.h"
+
+namespace mm {
+
+struct CliOptions {
+  std::string command;                  // the subcommand name
+  std::vector<std::string> positional;  // arguments that are not options
+  bool help = false;
+  bool version = false;
+  bool quiet = false;
+
+  // render, validate
+  std::string graph;  // --graph: which graph of a multi-graph file
+
+  // render
+  std::string output;       // -o: output directory (render) or file (diff)
+  std::optional<int> size;  // pixels a side (power of two)
+  uint32_t seed = 0;
+  std::vector<std::pair<std::string, std::string>> inputs;  // --input NAME=FILE, in order
+  int threads = 0;                                          // 0: all hardware threads
+  std::optional<uint64_t> memory_budget_mib;
+  std::string format = "png8";  // png8 | png16 | exr
+
+  // catalog
+  bool json = false;
+
+  // diff
+  DiffThresholds diff;
+};
+
+struct CliOption {
+  std::vector<std::string> names;     // e.g. {"-o", "--output"}; the first long one is canonical
+  std::string value;                  // placeholder of the value ("N", "DIR"); empty: a flag
+  std::string help;                   // one line
+  std::vector<std::string> commands;  // subcommands it applies to; empty: all
+  // Stores the value (empty for flags); throws UsageError for a bad value.
+  std::function<void(CliOptions&, const std::string& value)> set;
+
+  bool applies_to(const std::string& command) const;
+};
+
+// The table, in help order.
+const std::vector<CliOption>& cli_option_table();
+const CliOption* find_cli_option(const std::string& name);
+
+// Parses argv[first..argc) for `command` into `out`. Throws UsageError.
+void parse_cli_args(const std::string& command, int argc, char** argv, int first, CliOptions& out);
+
+// Value parsers for setters; they name the option in their UsageError.
+int64_t parse_int_option(const std::string& option, const std::string& value, int64_t min,
+                         int64_t max);
+double parse_float_option(const std::string& option, const std::string& value, double min,
+                          double max);
+
+}  // namespace mm

@@ -1,0 +1,111 @@
+#include "cli/cli_util.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "compact/compact.h"
+#include "core/file_util.h"
+#include "io/image_io.h"
+#include "io/safe_path.h"
+
+namespace mm::cli {
+
+std::string format_diagnostic(const Diagnostic& d) {
+  Diagnostic plain = d;
+  // The severity goes in front ("multimat: warning: ..."), not after the location.
+  plain.severity = Severity::Error;
+  const char* kind = d.severity == Severity::Warning ? "warning"
+                     : d.severity == Severity::Note  ? "note"
+                                                     : "error";
+  return std::string("multimat: ") + kind + ": " + plain.to_string();
+}
+
+void print_diagnostic(const Diagnostic& d) {
+  std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+}
+
+int print_diagnostics(const Diagnostics& ds) {
+  int errors = 0;
+  for (const auto& d : ds) {
+    print_diagnostic(d);
+    errors += d.severity == Severity::Error;
+  }
+  return errors;
+}
+
+namespace {
+[[noreturn]] void fail_file(const std::string& file, const std::string& msg) {
+  Diagnostic d;
+  d.file = file;
+  d.message = msg;
+  throw UserError(d);
+}
+}  // namespace
+
+LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name) {
+  const std::string file = path.string();
+  const std::string text = read_file(path);
+  LoadedGraph out;
+  try {
+    out.package = read_compact_package(text, Catalog::builtin(), file);
+  } catch (const UserError& e) {
+    rethrow_with(e, file);
+  }
+  const auto& graphs = out.package.graphs;
+  if (graphs.empty()) fail_file(file, "the file holds no graph");
+  std::string names;
+  for (const auto& g : graphs) names += (names.empty() ? "" : ", ") + g.name;
+  if (name.empty()) {
+    if (graphs.size() > 1)
+      fail_file(file, "the file holds " + std::to_string(graphs.size()) + " graphs (" + names +
+                          "); choose one with --graph NAME");
+    return out;
+  }
+  for (size_t i = 0; i < graphs.size(); ++i)
+    if (graphs[i].name == name) {
+      out.index = i;
+      return out;
+    }
+  fail_file(file, "no graph '" + name + "' in the file (it has: " + names + ")");
+}
+
+ResourceLoader make_resource_loader(const std::filesystem::path& graph_file, const Package& pkg) {
+  std::filesystem::path base = graph_file.parent_path();
+  if (base.empty()) base = ".";
+  const std::string file = graph_file.string();
+  return [base, file, resources = pkg.resources](const std::string& ref) -> ImagePtr {
+    std::string path = ref;
+    if (ref.rfind("pkg://", 0) == 0) {
+      std::string id = ref.substr(6);
+      while (!id.empty() && id[0] == '/') id.erase(0, 1);
+      if (auto q = id.find('?'); q != std::string::npos) id.erase(q);
+      const Resource* found = nullptr;
+      for (const auto& r : resources)
+        if (r.identifier == id) found = &r;
+      if (!found) fail_file(file, "no resource '" + id + "' in the package");
+      if (found->embedded || found->path.empty())
+        fail_file(file, "resource '" + id +
+                            "' is embedded in the package; only linked files "
+                            "can be read");
+      path = found->path;
+    }
+    std::filesystem::path resolved;
+    try {
+      resolved = resolve_inside(base, path);
+    } catch (const UserError& e) {
+      rethrow_with(e, file);
+    }
+    return std::make_shared<const Image>(read_image(resolved));
+  };
+}
+
+bool progress_enabled(bool quiet) {
+  return !quiet && ::isatty(STDERR_FILENO);
+}
+
+void progress(bool enabled, const std::string& line) {
+  if (enabled) std::fprintf(stderr, "multimat: %s\n", line.c_str());
+}
+
+}  // namespace mm::cli

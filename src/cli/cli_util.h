@@ -1,0 +1,39 @@
+#pragma once
+// Helpers shared by the subcommands: reporting diagnostics in the one CLI format, loading a
+// graph file, progress on terminals.
+#include <filesystem>
+#include <string>
+
+#include "core/diagnostic.h"
+#include "engine/engine.h"
+#include "graph/graph.h"
+
+namespace mm::cli {
+
+// "multimat: error: FILE: graph G: node N: field F: reason" (and "multimat: warning: ...").
+std::string format_diagnostic(const Diagnostic& d);
+void print_diagnostic(const Diagnostic& d);
+// Prints all; returns the number of errors.
+int print_diagnostics(const Diagnostics& ds);
+
+// A graph read from a CompactSBS file, with the package it came from (resources, functions).
+struct LoadedGraph {
+  Package package;
+  size_t index = 0;
+  const Graph& graph() const { return package.graphs[index]; }
+};
+
+// Reads a CompactSBS file and picks graph `name` (empty: the only graph). Throws UserError
+// naming the file.
+LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name = {});
+
+// Loader for bitmap resources of a graph: `pkg:///id?...` names a package resource (its linked
+// file), anything else is a file path. Either resolves relative to the graph file's folder and
+// may not escape it.
+ResourceLoader make_resource_loader(const std::filesystem::path& graph_file, const Package& pkg);
+
+// Progress lines go to stderr only when it is a terminal (and not --quiet).
+bool progress_enabled(bool quiet);
+void progress(bool enabled, const std::string& line);
+
+}  // namespace mm::cli

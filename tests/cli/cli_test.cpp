@@ -1,0 +1,368 @@
+// Runs the real multimat executable and checks exit codes, messages and written files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "io/image_io.h"
+#include "support/run_cli.h"
+
+namespace mm::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+::testing::AssertionResult contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << part << "' not found in:\n" << text;
+}
+
+size_t file_count(const fs::path& dir) {
+  if (!fs::exists(dir)) return 0;
+  size_t n = 0;
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator();
+       ++it)
+    n += it->is_regular_file();
+  return n;
+}
+
+// Red over blue at 25% opacity, plus a gray roughness.
+const char* kBlendGraph = R"(graph: blended
+nodes:
+- {id: red, type: uniform, params: {outputcolor: [1, 0, 0, 1]}}
+- {id: blue, type: uniform, params: {outputcolor: [0, 0, 1, 1]}}
+- {id: mix, type: blend, in: {source: red, destination: blue}, params: {opacitymult: 0.25}}
+- {id: rough, type: uniform, params: {colorswitch: false, outputcolor: [0.5, 0, 0, 1]}}
+- {id: out_color, type: output, identifier: basecolor, usage: baseColor, in: {inputNodeOutput: mix}}
+- {id: out_rough, type: output, identifier: roughness, usage: roughness, in: {inputNodeOutput: rough}}
+)";
+
+const char* kInputGraph = R"(graph: with_input
+nodes:
+- {id: albedo, type: input_color, params: {identifier: albedo, default: [0.2, 0.4, 0.6, 1]}}
+- {id: out, type: output, identifier: basecolor, usage: baseColor, in: {inputNodeOutput: albedo}}
+)";
+
+TEST(Cli, VersionAndHelp) {
+  CliRun v = run_multimat({"--version"});
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out, std::string("multimat ") + MM_VERSION + "\n");
+  CliRun h = run_multimat({"help"});
+  EXPECT_EQ(h.exit_code, 0);
+  for (const char* cmd : {"render", "validate", "catalog", "diff"})
+    EXPECT_TRUE(contains(h.out, cmd));
+  CliRun rh = run_multimat({"render", "--help"});
+  EXPECT_EQ(rh.exit_code, 0);
+  EXPECT_TRUE(contains(rh.out, "usage: multimat render GRAPH"));
+  EXPECT_TRUE(contains(rh.out, "--size N"));
+  EXPECT_TRUE(contains(rh.out, "--memory-budget MIB"));
+  EXPECT_TRUE(contains(rh.out, "example:"));
+  EXPECT_FALSE(contains(rh.out, "--fail-fraction"));  // a diff option
+  EXPECT_EQ(run_multimat({"help", "diff"}).out, run_multimat({"diff", "--help"}).out);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  CliRun none = run_multimat({});
+  EXPECT_EQ(none.exit_code, 2);
+  CliRun unknown = run_multimat({"frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(contains(unknown.err, "multimat: error: unknown command 'frobnicate'"));
+  CliRun bad_opt = run_multimat({"render", "g.yaml", "--bogus"});
+  EXPECT_EQ(bad_opt.exit_code, 2);
+  EXPECT_TRUE(contains(bad_opt.err, "unknown option '--bogus'"));
+  CliRun wrong_cmd = run_multimat({"catalog", "--size", "256"});
+  EXPECT_EQ(wrong_cmd.exit_code, 2);
+  EXPECT_TRUE(contains(wrong_cmd.err, "option '--size' does not apply to 'catalog'"));
+  CliRun no_value = run_multimat({"render", "g.yaml", "-o"});
+  EXPECT_EQ(no_value.exit_code, 2);
+  EXPECT_TRUE(contains(no_value.err, "needs a value"));
+  CliRun no_out = run_multimat({"render", "g.yaml"});
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_TRUE(contains(no_out.err, "-o DIR"));
+  CliRun not_pow2 = run_multimat({"render", "g.yaml", "-o", "x", "--size", "300"});
+  EXPECT_EQ(not_pow2.exit_code, 2);
+  EXPECT_TRUE(contains(not_pow2.err, "not a power of two"));
+  CliRun bad_fmt = run_multimat({"render", "g.yaml", "-o", "x", "--format=jpeg"});
+  EXPECT_EQ(bad_fmt.exit_code, 2);
+  EXPECT_TRUE(contains(bad_fmt.err, "'jpeg' is not one of png8, png16, exr"));
+}
+
+TEST(Cli, SizeOptionOverLimit) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("g.yaml", kBlendGraph);
+  CliRun r = run_multimat({"render", g.string(), "--size", "16384", "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "multimat: error: option --size: 16384 is over the limit of 8192"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, NodeOutputSizeOverflow) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("big.yaml", R"(graph: big
+nodes:
+- {id: u, type: uniform, params: {colorswitch: false, outputsize: {relative_to_parent: [3, 3]}}}
+- {id: o, type: output, identifier: height, usage: height, in: {inputNodeOutput: u}}
+)");
+  CliRun r = run_multimat({"render", g.string(), "--size", "4096", "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(
+      r.err, "multimat: error: " + g.string() + ": graph big: node u: field params.outputsize: "));
+  EXPECT_TRUE(contains(r.err, "8192"));
+  EXPECT_EQ(file_count(dir / "out"), 0u);
+  // The same graph at a size where the relative size fits renders fine.
+  CliRun ok = run_multimat({"render", g.string(), "--size", "64", "-o", (dir / "out").string()});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(read_image(dir / "out" / "height.png").width(), 512);
+}
+
+TEST(Cli, MalformedYaml) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("bad.yaml", "graph: x\nnodes:\n- {id: a, type: uniform\n");
+  CliRun r = run_multimat({"render", g.string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "multimat: error: " + g.string()));
+  EXPECT_TRUE(contains(r.err, "YAML"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  CliRun v = run_multimat({"validate", g.string()});
+  EXPECT_EQ(v.exit_code, 1);
+}
+
+TEST(Cli, UnknownNodeType) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("g.yaml", R"(graph: t
+nodes:
+- {id: n1, type: no_such_node}
+- {id: o, type: output, identifier: height, usage: height, in: {inputNodeOutput: n1}}
+)");
+  CliRun r = run_multimat({"validate", g.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "multimat: error: " + g.string()));
+  EXPECT_TRUE(contains(r.err, "node n1: field type: "));
+  EXPECT_TRUE(contains(r.err, "no_such_node"));
+}
+
+TEST(Cli, CyclesAreRejected) {
+  // CompactSBS lists nodes in topological order, so a cycle can only be written as a reference
+  // to the node itself or to a later node; both must be refused naming node and field.
+  TempDir dir("mm_cli");
+  fs::path self = dir.write("self.yaml", R"(graph: c
+nodes:
+- {id: a, type: passthrough, in: {input: a}}
+- {id: o, type: output, identifier: height, usage: height, in: {inputNodeOutput: a}}
+)");
+  CliRun r = run_multimat({"render", self.string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "graph c: node a: field in.input: "));
+  fs::path loop = dir.write("loop.yaml", R"(graph: c
+nodes:
+- {id: a, type: passthrough, in: {input: b}}
+- {id: b, type: passthrough, in: {input: a}}
+- {id: o, type: output, identifier: height, usage: height, in: {inputNodeOutput: b}}
+)");
+  CliRun l = run_multimat({"validate", loop.string()});
+  EXPECT_EQ(l.exit_code, 1);
+  EXPECT_TRUE(contains(l.err, "node a: field in.input: "));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, WrongParameterType) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("g.yaml", R"(graph: t
+nodes:
+- {id: u, type: uniform, params: {outputcolor: red}}
+- {id: o, type: output, identifier: height, usage: height, in: {inputNodeOutput: u}}
+)");
+  CliRun r = run_multimat({"render", g.string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "graph t: node u: field params.outputcolor: "));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, MissingGraphFile) {
+  TempDir dir("mm_cli");
+  const std::string missing = (dir / "nope.yaml").string();
+  CliRun r = run_multimat({"render", missing, "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "multimat: error: " + missing + ": no such file\n");
+  EXPECT_EQ(run_multimat({"validate", missing}).exit_code, 1);
+}
+
+TEST(Cli, InputBinding) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("g.yaml", kInputGraph);
+  const std::string out = (dir / "out").string();
+  // A missing input file is named.
+  const std::string missing = (dir / "missing.png").string();
+  CliRun m = run_multimat({"render", g.string(), "-o", out, "--input", "albedo=" + missing});
+  EXPECT_EQ(m.exit_code, 1);
+  EXPECT_TRUE(contains(m.err, "multimat: error: " + missing + ": no such file"));
+  EXPECT_EQ(file_count(out), 0u);
+  // An input the graph does not have.
+  CliRun u = run_multimat({"render", g.string(), "-o", out, "--input", "normal=" + missing});
+  EXPECT_EQ(u.exit_code, 1);
+  EXPECT_TRUE(
+      contains(u.err, "field --input: the graph has no image input 'normal' (its inputs: albedo)"));
+  // Unbound: the engine's warning is printed and the default color is used.
+  CliRun w = run_multimat({"render", g.string(), "-o", out, "--size", "8"});
+  EXPECT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_TRUE(contains(w.err, "multimat: warning: "));
+  EXPECT_TRUE(contains(w.err, "'albedo' is not bound"));
+  Image def = read_image(dir / "out" / "basecolor.png");
+  EXPECT_NEAR(def.at(3, 3)[1], 0.4f, 0.5f / 255.f);
+  // Bound: the image is used (resized to the node's size).
+  Image in(4, 4, 4, 0.f);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) {
+      float* p = in.at(x, y);
+      p[0] = 0.8f, p[1] = 0.1f, p[2] = 0.3f, p[3] = 1.f;
+    }
+  write_image(dir / "in.png", in);
+  CliRun b = run_multimat({"render", g.string(), "-o", out, "--size", "8", "-i",
+                           "albedo=" + (dir / "in.png").string()});
+  EXPECT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_FALSE(contains(b.err, "warning"));
+  Image got = read_image(dir / "out" / "basecolor.png");
+  EXPECT_EQ(got.width(), 8);
+  EXPECT_NEAR(got.at(5, 2)[0], 0.8f, 1.f / 255.f);
+  EXPECT_NEAR(got.at(5, 2)[1], 0.1f, 1.f / 255.f);
+}
+
+TEST(Cli, BitmapPathsMayNotEscapeTheGraphFolder) {
+  TempDir dir("mm_cli");
+  Image secret(2, 2, 4, 1.f);
+  write_image(dir / "secret.png", secret);
+  write_image(dir / "graphs" / "tex" / "ok.png", Image(2, 2, 4, 0.5f));
+  const std::string tmpl = R"(graph: bm
+nodes:
+- {id: bmp, type: bitmap, params: {bitmapresourcepath: "PATH"}}
+- {id: u, type: uniform, params: {outputcolor: [0.1, 0.2, 0.3, 1]}}
+- {id: o1, type: output, identifier: basecolor, usage: baseColor, in: {inputNodeOutput: u}}
+- {id: o2, type: output, identifier: height, usage: height, in: {inputNodeOutput: bmp}}
+)";
+  auto graph_with = [&](const std::string& path) {
+    std::string t = tmpl;
+    t.replace(t.find("PATH"), 4, path);
+    return dir.write("graphs/g.yaml", t);
+  };
+  const fs::path out = dir / "out";
+  for (const std::string& bad : {std::string("../secret.png"), std::string("tex/../../secret.png"),
+                                 (dir / "secret.png").string()}) {
+    fs::path g = graph_with(bad);
+    CliRun r = run_multimat({"render", g.string(), "-o", out.string(), "--size", "4"});
+    EXPECT_EQ(r.exit_code, 1) << bad;
+    EXPECT_TRUE(contains(r.err, "multimat: error: " + g.string() +
+                                    ": graph bm: node bmp: field params.bitmapresourcepath: "));
+    EXPECT_TRUE(contains(r.err, "graph's folder")) << bad;
+    // The failed render leaves nothing behind, not even the output that did evaluate.
+    EXPECT_EQ(file_count(out), 0u) << bad;
+  }
+  fs::path g = graph_with("tex/ok.png");
+  CliRun ok = run_multimat({"render", g.string(), "-o", out.string(), "--size", "4"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NEAR(read_image(out / "height.png").at(1, 1)[0], 0.5f, 1.f / 255.f);
+  // Relative to the graph's folder, not to the working directory.
+  CliRun cwd = run_multimat({"render", "graphs/g.yaml", "-o", "out2", "--size", "4"}, dir.path());
+  EXPECT_EQ(cwd.exit_code, 0) << cwd.err;
+  EXPECT_TRUE(fs::exists(dir / "out2" / "height.png"));
+}
+
+TEST(Cli, RenderWritesOneFilePerOutput) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("g.yaml", kBlendGraph);
+  const fs::path out = dir / "maps";
+  CliRun r = run_multimat(
+      {"render", g.string(), "--size", "16", "--seed", "7", "-j", "2", "-o", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // quiet in pipes
+  EXPECT_EQ(file_count(out), 2u);
+  Image color = read_image(out / "basecolor.png");
+  ASSERT_EQ(color.channels(), 4);
+  EXPECT_EQ(color.width(), 16);
+  // copy blend at 25%: 0.25 * red + 0.75 * blue.
+  const float* p = color.at(9, 4);
+  EXPECT_NEAR(p[0], 0.25f, 1.f / 255.f);
+  EXPECT_NEAR(p[1], 0.f, 1.f / 255.f);
+  EXPECT_NEAR(p[2], 0.75f, 1.f / 255.f);
+  EXPECT_NEAR(p[3], 1.f, 1.f / 255.f);
+  Image rough = read_image(out / "roughness.png");
+  ASSERT_EQ(rough.channels(), 1);
+  EXPECT_FLOAT_EQ(rough.at(0, 15)[0], 128.f / 255.f);  // 127.5 rounds up
+
+  // EXR keeps floats exactly; png16 within 1/65535.
+  CliRun e =
+      run_multimat({"render", g.string(), "--size", "4", "--format", "exr", "-o", out.string()});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_FLOAT_EQ(read_image(out / "roughness.exr").at(1, 1)[0], 0.5f);
+  CliRun s = run_multimat({"render", g.string(), "--size", "4", "-f", "png16", "-o", out.string()});
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NEAR(read_image(out / "roughness.png").at(1, 1)[0], 0.5f, 1.f / 65535.f);
+  // No temporary files remain.
+  for (auto& f : fs::directory_iterator(out))
+    EXPECT_EQ(f.path().string().find(".tmp"), std::string::npos) << f.path();
+}
+
+TEST(Cli, MemoryBudget) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("g.yaml", kBlendGraph);
+  CliRun r = run_multimat({"render", g.string(), "--size", "4096", "--memory-budget", "16", "-o",
+                           (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "memory budget of 16 MiB"));
+  EXPECT_EQ(file_count(dir / "out"), 0u);
+}
+
+TEST(Cli, Validate) {
+  TempDir dir("mm_cli");
+  fs::path g = dir.write("g.yaml", kBlendGraph);
+  CliRun ok = run_multimat({"validate", g.string()});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(contains(ok.out, "6 nodes, 0 errors"));
+  fs::path bad = dir.write("bad.yaml", R"(graph: t
+nodes:
+- {id: m, type: blend}
+)");
+  CliRun b = run_multimat({"validate", bad.string()});
+  EXPECT_EQ(b.exit_code, 1);
+  EXPECT_TRUE(contains(b.err, "multimat: error: " + bad.string()));
+}
+
+TEST(Cli, Catalog) {
+  CliRun t = run_multimat({"catalog"});
+  ASSERT_EQ(t.exit_code, 0);
+  EXPECT_EQ(t.out.rfind("NAME", 0), 0u);
+  EXPECT_TRUE(contains(t.out, "blend"));
+  EXPECT_TRUE(contains(t.out, "source:variant"));
+  CliRun j = run_multimat({"catalog", "--json"});
+  ASSERT_EQ(j.exit_code, 0);
+  auto parsed = nlohmann::json::parse(j.out, nullptr, false);
+  EXPECT_FALSE(parsed.is_discarded());
+  EXPECT_TRUE(contains(j.out, "\"uniform\""));
+}
+
+TEST(Cli, Diff) {
+  TempDir dir("mm_cli");
+  Image a(8, 8, 1, 0.5f), b = a;
+  b.at(2, 6)[0] = 0.6f;
+  write_image(dir / "a.exr", a);
+  write_image(dir / "b.exr", b);
+  CliRun same = run_multimat({"diff", (dir / "a.exr").string(), (dir / "a.exr").string()});
+  EXPECT_EQ(same.exit_code, 0);
+  EXPECT_TRUE(contains(same.out, "PASS"));
+  const std::string diff_png = (dir / "d.png").string();
+  CliRun differ =
+      run_multimat({"diff", (dir / "a.exr").string(), (dir / "b.exr").string(), "-o", diff_png});
+  EXPECT_EQ(differ.exit_code, 1);
+  EXPECT_TRUE(contains(differ.out, "FAIL: max diff 0.1 at pixel (2, 6)"));
+  ASSERT_TRUE(fs::exists(diff_png));
+  EXPECT_FLOAT_EQ(read_image(diff_png).at(2, 6)[0], 1.f);
+  // One pixel of 64 is over --fail; allowed by the fraction and under --hard.
+  CliRun loose = run_multimat({"diff", (dir / "a.exr").string(), (dir / "b.exr").string(), "--fail",
+                               "0.01", "--fail-fraction", "0.02", "--hard", "0.2"});
+  EXPECT_EQ(loose.exit_code, 0) << loose.out;
+  CliRun missing = run_multimat({"diff", (dir / "a.exr").string(), (dir / "none.png").string()});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_TRUE(contains(missing.err, "none.png: no such file"));
+}
+
+}  // namespace
+}  // namespace mm::test
