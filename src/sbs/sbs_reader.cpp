@@ -15,33 +15,55 @@ namespace mm {
 
 int sbs_type_number(ValueType t) {
   switch (t) {
-    case ValueType::Bool: return 4;
-    case ValueType::Int: return 16;
-    case ValueType::Int2: return 32;
-    case ValueType::Int3: return 64;
-    case ValueType::Int4: return 128;
-    case ValueType::Float: return 256;
-    case ValueType::Float2: return 512;
-    case ValueType::Float3: return 1024;
-    case ValueType::Float4: return 2048;
-    case ValueType::String: return 16384;
-    default: return 0;
+    case ValueType::Bool:
+      return 4;
+    case ValueType::Int:
+      return 16;
+    case ValueType::Int2:
+      return 32;
+    case ValueType::Int3:
+      return 64;
+    case ValueType::Int4:
+      return 128;
+    case ValueType::Float:
+      return 256;
+    case ValueType::Float2:
+      return 512;
+    case ValueType::Float3:
+      return 1024;
+    case ValueType::Float4:
+      return 2048;
+    case ValueType::String:
+      return 16384;
+    default:
+      return 0;
   }
 }
 
 std::optional<ValueType> sbs_value_type(long n) {
   switch (n) {
-    case 4: return ValueType::Bool;
-    case 16: return ValueType::Int;
-    case 32: return ValueType::Int2;
-    case 64: return ValueType::Int3;
-    case 128: return ValueType::Int4;
-    case 256: return ValueType::Float;
-    case 512: return ValueType::Float2;
-    case 1024: return ValueType::Float3;
-    case 2048: return ValueType::Float4;
-    case 16384: return ValueType::String;
-    default: return std::nullopt;
+    case 4:
+      return ValueType::Bool;
+    case 16:
+      return ValueType::Int;
+    case 32:
+      return ValueType::Int2;
+    case 64:
+      return ValueType::Int3;
+    case 128:
+      return ValueType::Int4;
+    case 256:
+      return ValueType::Float;
+    case 512:
+      return ValueType::Float2;
+    case 1024:
+      return ValueType::Float3;
+    case 2048:
+      return ValueType::Float4;
+    case 16384:
+      return ValueType::String;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -60,7 +82,9 @@ bool has_v(pugi::xml_node e) {
   return e && (e.attribute("v") || e.child("value").attribute("v"));
 }
 
-std::string child_v(pugi::xml_node e, const char* name) { return std::string(vtext(e.child(name))); }
+std::string child_v(pugi::xml_node e, const char* name) {
+  return std::string(vtext(e.child(name)));
+}
 
 std::vector<std::string_view> split_ws(std::string_view s) {
   std::vector<std::string_view> out;
@@ -104,8 +128,9 @@ std::optional<int32_t> parse_int(std::string_view s) {
   return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(v)));
 }
 
-
-bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
+bool starts_with(std::string_view s, std::string_view p) {
+  return s.substr(0, p.size()) == p;
+}
 
 std::string sanitize_id(std::string_view s) {
   std::string r;
@@ -130,8 +155,9 @@ class Reader {
 
   Package read(const std::string& xml) {
     if (xml.size() > opt_.max_bytes)
-      fail({}, {}, "file is " + std::to_string(xml.size()) + " bytes, over the limit of " +
-                       std::to_string(opt_.max_bytes));
+      fail({}, {},
+           "file is " + std::to_string(xml.size()) + " bytes, over the limit of " +
+               std::to_string(opt_.max_bytes));
     pugi::xml_document doc;
     // parse_doctype keeps a DOCTYPE as a node so that it can be refused; pugixml never expands
     // entities other than the predefined and numeric ones.
@@ -140,8 +166,8 @@ class Reader {
     if (!res) {
       size_t off = std::min<size_t>(static_cast<size_t>(res.offset), xml.size());
       int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + off, '\n'));
-      fail({}, {}, std::string("malformed XML at line ") + std::to_string(line) + ": " +
-                       res.description());
+      fail({}, {},
+           std::string("malformed XML at line ") + std::to_string(line) + ": " + res.description());
     }
     for (auto c : doc.children())
       if (c.type() == pugi::node_doctype)
@@ -398,14 +424,13 @@ class Reader {
       FnNode& fn = fg.nodes[i];
       fn.op = child_v(pn, "function");
       if (fn.op.empty()) fail(node, field, "function graph: node without a function");
-      if (auto t = pn.child("type"))
-        fn.type = fn_value_type(parse_type_number(t, node, field), fn);
+      if (auto t = pn.child("type")) fn.type = fn_value_type(parse_type_number(t, node, field), fn);
       for (auto fd : pn.child("funcDatas").children("funcData")) {
         std::string name = child_v(fd, "name");
         auto cv = value_child(fd.child("constantValue"));
         if (!cv || std::strcmp(cv.name(), "dynamicValue") == 0)
-          fail(node, field, "function node '" + fn.op + "': funcData '" + name +
-                                "' without a constant value");
+          fail(node, field,
+               "function node '" + fn.op + "': funcData '" + name + "' without a constant value");
         fn.data[name] = read_constant(cv, node, field);
       }
       for (auto conns : {pn.child("connections"), pn.child("connexions")})
@@ -414,17 +439,19 @@ class Reader {
           std::string ref = child_v(c, "connRef");
           auto it = index.find(ref);
           if (it == index.end())
-            fail(node, field, "function node '" + fn.op + "': operand '" + slot +
-                                  "' refers to missing node uid " + ref);
+            fail(node, field,
+                 "function node '" + fn.op + "': operand '" + slot +
+                     "' refers to missing node uid " + ref);
           if (!fn.inputs.emplace(slot, it->second).second)
-            fail(node, field, "function node '" + fn.op + "': operand '" + slot +
-                                  "' connected twice");
+            fail(node, field,
+                 "function node '" + fn.op + "': operand '" + slot + "' connected twice");
         }
     }
     std::string root = child_v(dyn, "rootnode");
     if (!root.empty()) {
       auto it = index.find(root);
-      if (it == index.end()) fail(node, field, "function graph: root node uid " + root + " missing");
+      if (it == index.end())
+        fail(node, field, "function graph: root node uid " + root + " missing");
       fg.root = it->second;
     } else if (!fg.nodes.empty()) {
       fail(node, field, "function graph without a root node");
@@ -478,8 +505,9 @@ class Reader {
         auto it = vals.find(k);
         if (it == vals.end()) return dflt;
         auto cv = convert_value(it->second, t);
-        if (!cv) fail(node, name, std::string("paramsArray cell field '") + k + "' has type " +
-                                      describe(it->second));
+        if (!cv)
+          fail(node, name,
+               std::string("paramsArray cell field '") + k + "' has type " + describe(it->second));
         return *cv;
       };
       if (gradient) {
@@ -520,8 +548,7 @@ class Reader {
       FxNode& f = fx->nodes[i];
       std::string duid = child_v(els[i], "data");
       auto dit = datas.find(duid);
-      if (dit == datas.end())
-        fail(node, "fxmap", "FX-map node refers to missing data uid " + duid);
+      if (dit == datas.end()) fail(node, "fxmap", "FX-map node refers to missing data uid " + duid);
       std::string type = child_v(dit->second, "type");
       size_t slots = 2;
       if (type == "paramset") {
@@ -639,7 +666,9 @@ class Reader {
     for (auto pi : f.child("paraminputs").children("paraminput")) {
       long tn = parse_type_number(pi.child("type"), {}, "paraminput");
       auto t = sbs_value_type(tn);
-      if (!t) fail({}, "paraminput " + child_v(pi, "identifier"), "unsupported type " + std::to_string(tn));
+      if (!t)
+        fail({}, "paraminput " + child_v(pi, "identifier"),
+             "unsupported type " + std::to_string(tn));
       fd.inputs.push_back(read_graph_param(pi, *t));
     }
     if (auto t = f.child("type")) {
@@ -672,7 +701,8 @@ class Reader {
       }
       auto t = sbs_value_type(tn);
       if (!t)
-        fail({}, "paraminput " + child_v(pi, "identifier"), "unsupported type " + std::to_string(tn));
+        fail({}, "paraminput " + child_v(pi, "identifier"),
+             "unsupported type " + std::to_string(tn));
       g.params.push_back(read_graph_param(pi, *t));
       value_inputs[child_v(pi, "uid")] = pi;
     }
@@ -734,7 +764,8 @@ class Reader {
         std::string oname;
         if (def && def->outputs.size() > 1) {
           oname = bridge_name(cn, ouid);
-          if (oname.empty() && k < static_cast<int>(def->outputs.size())) oname = def->outputs[k].name;
+          if (oname.empty() && k < static_cast<int>(def->outputs.size()))
+            oname = def->outputs[k].name;
         }
         out_refs[{static_cast<int>(g.nodes.size()), ouid}] = oname;
         ++k;
@@ -756,8 +787,7 @@ class Reader {
           std::string slot = child_v(c, "identifier");
           std::string ref = child_v(c, "connRef");
           auto it = node_by_uid.find(ref);
-          if (it == node_by_uid.end())
-            fail(node.id, slot, "connection to missing node uid " + ref);
+          if (it == node_by_uid.end()) fail(node.id, slot, "connection to missing node uid " + ref);
           Connection conn;
           conn.node = g.nodes[it->second].id;
           if (has_v(c.child("connRefOutput"))) {
@@ -787,8 +817,8 @@ class Reader {
     for (auto c : ge.children()) {
       std::string_view n = c.name();
       static const std::set<std::string_view> kept = {
-          "identifier", "uid", "attributes", "paraminputs", "graphOutputs",
-          "compNodes",  "baseParameters", "GUIObjects", "root"};
+          "identifier",     "uid",        "attributes", "paraminputs", "graphOutputs", "compNodes",
+          "baseParameters", "GUIObjects", "root"};
       if (!kept.count(n)) skipped("graph/" + std::string(n));
     }
     graph_.clear();
@@ -804,7 +834,8 @@ class Reader {
   }
 
   // Does the file's interface of a node fit the catalog definition?
-  static bool fits(const NodeDef& def, pugi::xml_node cn, const std::vector<std::string>& out_names) {
+  static bool fits(const NodeDef& def, pugi::xml_node cn,
+                   const std::vector<std::string>& out_names) {
     for (auto conns : {cn.child("connections"), cn.child("connexions")})
       for (auto c : conns.children())
         if (!def.find_input(child_v(c, "identifier"))) return false;
@@ -869,7 +900,8 @@ class Reader {
     if (kind == "compOutputBridge") {
       std::string ouid = child_v(impl, "output");
       auto it = outputs.find(ouid);
-      if (it == outputs.end()) fail(where, "output", "output bridge to missing graph output uid " + ouid);
+      if (it == outputs.end())
+        fail(where, "output", "output bridge to missing graph output uid " + ouid);
       bridged_outputs.insert(ouid);
       node.type = "output";
       auto go = it->second;
@@ -958,7 +990,8 @@ class Reader {
       }
       auto d = deps_.find(dep_uid);
       if (d == deps_.end())
-        fail(where, "path", "instance of '" + graph_path + "' refers to missing dependency uid " + dep_uid);
+        fail(where, "path",
+             "instance of '" + graph_path + "' refers to missing dependency uid " + dep_uid);
       dep_path = d->second;
       if (graph_path.empty()) fail(where, "path", "instance path '" + path + "' names no graph");
       custom_kind = NodeKind::Library;
@@ -987,7 +1020,8 @@ class Reader {
       if (!node.params.emplace(name, std::move(param)).second)
         fail(where, name, "parameter set twice");
     }
-    if (auto pg = impl.child("paramsGraphs").child("paramsGraph")) node.fxmap = read_fxmap(pg, where);
+    if (auto pg = impl.child("paramsGraphs").child("paramsGraph"))
+      node.fxmap = read_fxmap(pg, where);
 
     if (def) {
       node.type = def->name;
@@ -1014,8 +1048,9 @@ class Reader {
     }
     for (size_t i = 0; i < out_names.size(); ++i) {
       PortDef pd;
-      pd.name = out_names[i].empty() ? (out_names.size() == 1 ? "output" : "output" + std::to_string(i))
-                                     : out_names[i];
+      pd.name = out_names[i].empty()
+                    ? (out_names.size() == 1 ? "output" : "output" + std::to_string(i))
+                    : out_names[i];
       pd.type = out_types[i];
       cd->outputs.push_back(pd);
     }

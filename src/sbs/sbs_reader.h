@@ -23,9 +23,9 @@
 namespace mm {
 
 struct SbsReadOptions {
-  const Catalog* catalog = nullptr;    // null: Catalog::builtin()
-  uint64_t max_bytes = 256ull << 20;   // larger inputs are refused
-  int max_depth = 128;                 // deeper XML element nesting is refused
+  const Catalog* catalog = nullptr;   // null: Catalog::builtin()
+  uint64_t max_bytes = 256ull << 20;  // larger inputs are refused
+  int max_depth = 128;                // deeper XML element nesting is refused
   // Dependency and resource paths must stay inside the package folder: relative, without `..`
   // leading outside, not absolute. A path that escapes is accepted only when this is set, or
   // when it resolves (against `package_dir`) to a place under one of `search_paths`.

@@ -53,17 +53,28 @@ std::string value_text(const Value& v) {
 
 const char* value_tag(ValueType t, bool int1) {
   switch (t) {
-    case ValueType::Bool: return "constantValueBool";
-    case ValueType::Int: return int1 ? "constantValueInt1" : "constantValueInt32";
-    case ValueType::Int2: return "constantValueInt2";
-    case ValueType::Int3: return "constantValueInt3";
-    case ValueType::Int4: return "constantValueInt4";
-    case ValueType::Float: return "constantValueFloat1";
-    case ValueType::Float2: return "constantValueFloat2";
-    case ValueType::Float3: return "constantValueFloat3";
-    case ValueType::Float4: return "constantValueFloat4";
-    case ValueType::String: return "constantValueString";
-    default: return nullptr;
+    case ValueType::Bool:
+      return "constantValueBool";
+    case ValueType::Int:
+      return int1 ? "constantValueInt1" : "constantValueInt32";
+    case ValueType::Int2:
+      return "constantValueInt2";
+    case ValueType::Int3:
+      return "constantValueInt3";
+    case ValueType::Int4:
+      return "constantValueInt4";
+    case ValueType::Float:
+      return "constantValueFloat1";
+    case ValueType::Float2:
+      return "constantValueFloat2";
+    case ValueType::Float3:
+      return "constantValueFloat3";
+    case ValueType::Float4:
+      return "constantValueFloat4";
+    case ValueType::String:
+      return "constantValueString";
+    default:
+      return nullptr;
   }
 }
 
@@ -91,9 +102,9 @@ class Writer {
     for (const auto& g : pkg.graphs) h.add_string(g.name);
     uint64_t a = h.value(), b = Hasher(a).add_u64(pkg.graphs.size()).value();
     char uuid[64];
-    std::snprintf(uuid, sizeof uuid, "{%08x-%04x-%04x-%04x-%012llx}", static_cast<unsigned>(a >> 32),
-                  static_cast<unsigned>((a >> 16) & 0xffff), static_cast<unsigned>(a & 0xffff),
-                  static_cast<unsigned>(b >> 48),
+    std::snprintf(uuid, sizeof uuid, "{%08x-%04x-%04x-%04x-%012llx}",
+                  static_cast<unsigned>(a >> 32), static_cast<unsigned>((a >> 16) & 0xffff),
+                  static_cast<unsigned>(a & 0xffff), static_cast<unsigned>(b >> 48),
                   static_cast<unsigned long long>(b & 0xffffffffffffull));
     add_v(root, "fileUID", uuid);
     add_v(root, "versionUID", "0");
@@ -199,7 +210,8 @@ class Writer {
   void write_constant(pugi::xml_node parent, const Value& v, bool int1, const std::string& node,
                       const std::string& field) {
     const char* tag = value_tag(type_of(v), int1);
-    if (!tag) fail(node, field, "a " + std::string(type_name(type_of(v))) + " cannot be written here");
+    if (!tag)
+      fail(node, field, "a " + std::string(type_name(type_of(v))) + " cannot be written here");
     add_v(parent, tag, value_text(v));
   }
 
@@ -208,7 +220,8 @@ class Writer {
     std::vector<std::string> uids;
     for (size_t i = 0; i < fg.nodes.size(); ++i) uids.push_back(fresh());
     if (fg.root >= 0) {
-      if (fg.root >= static_cast<int>(fg.nodes.size())) fail(node, field, "function root out of range");
+      if (fg.root >= static_cast<int>(fg.nodes.size()))
+        fail(node, field, "function root out of range");
       add_v(dyn, "rootnode", uids[fg.root]);
     }
     auto pns = dyn.append_child("paramNodes");
@@ -306,11 +319,14 @@ class Writer {
       duids.push_back(fresh());
     }
     if (fx.root >= 0) {
-      if (fx.root >= static_cast<int>(fx.nodes.size())) fail(node, "fxmap", "FX-map root out of range");
+      if (fx.root >= static_cast<int>(fx.nodes.size()))
+        fail(node, "fxmap", "FX-map root out of range");
       add_v(pg, "rootnode", uids[fx.root]);
     }
     auto type_of_kind = [](FxNodeKind k) {
-      return k == FxNodeKind::Quadrant ? "paramset" : k == FxNodeKind::Switch ? "markov2" : "addnode";
+      return k == FxNodeKind::Quadrant ? "paramset"
+             : k == FxNodeKind::Switch ? "markov2"
+                                       : "addnode";
     };
     auto datas = pg.append_child("paramsGraphDatas");
     for (size_t i = 0; i < fx.nodes.size(); ++i) {
@@ -342,7 +358,8 @@ class Writer {
         for (size_t k = 0; k < f.children.size(); ++k) {
           int c = f.children[k];
           if (c < 0) continue;
-          if (c >= static_cast<int>(fx.nodes.size())) fail(node, "fxmap", "FX-map child out of range");
+          if (c >= static_cast<int>(fx.nodes.size()))
+            fail(node, "fxmap", "FX-map child out of range");
           auto e = cs.append_child("connection");
           add_v(e, "identifier", "output" + std::to_string(k));
           add_v(e, "connRef", uids[c]);
@@ -362,7 +379,9 @@ class Writer {
       if (!gp.doc.empty()) add_v(at, "description", gp.doc);
     }
     int tn = sbs_type_number(gp.type);
-    if (!tn) fail({}, "parameter " + gp.id, "type " + std::string(type_name(gp.type)) + " cannot be exposed");
+    if (!tn)
+      fail({}, "parameter " + gp.id,
+           "type " + std::string(type_name(gp.type)) + " cannot be exposed");
     add_v(pi, "type", std::to_string(tn));
     Value dv = gp.default_value;
     if (auto cv = convert_value(dv, gp.type)) dv = *cv;
@@ -380,7 +399,8 @@ class Writer {
     if (gp.max) opt("max", dnum(*gp.max));
     if (gp.min) opt("min", dnum(*gp.min));
     if (!gp.enum_items.empty()) {
-      std::string s = std::to_string(component_count(type_of(dv)) ? static_cast<int>(component(dv, 0)) : 0);
+      std::string s =
+          std::to_string(component_count(type_of(dv)) ? static_cast<int>(component(dv, 0)) : 0);
       for (const auto& [v, label] : gp.enum_items) s += ";" + std::to_string(v) + ";" + label;
       opt("parameters", s);
     }
@@ -413,7 +433,8 @@ class Writer {
     for (size_t i = 0; i < g.nodes.size(); ++i) {
       bool keep = g.nodes[i].gui_pos && !opt_.relayout;
       pos[i] = keep ? *g.nodes[i].gui_pos
-                    : Float2{static_cast<float>(layer[i] * 160), static_cast<float>(count[layer[i]]++ * 160)};
+                    : Float2{static_cast<float>(layer[i] * 160),
+                             static_cast<float>(count[layer[i]]++ * 160)};
     }
   }
 
@@ -428,7 +449,9 @@ class Writer {
     std::vector<const NodeDef*> defs;
     for (const auto& n : g.nodes) {
       const NodeDef* d = node_def(n, cat_);
-      if (!d) fail(n.id, "type", "node type '" + n.type + "' is not in the catalog and has no definition");
+      if (!d)
+        fail(n.id, "type",
+             "node type '" + n.type + "' is not in the catalog and has no definition");
       defs.push_back(d);
     }
     std::vector<std::string> node_uid;
@@ -456,8 +479,7 @@ class Writer {
       const NodeDef& def = *defs[i];
       auto cn = cns.append_child("compNode");
       add_v(cn, "uid", node_uid[i]);
-      add_v(cn.append_child("GUILayout"), "gpos",
-            num(pos[i][0]) + " " + num(pos[i][1]) + " 0");
+      add_v(cn.append_child("GUILayout"), "gpos", num(pos[i][0]) + " " + num(pos[i][1]) + " 0");
       if (!out_uid[i].empty()) {
         auto cos = cn.append_child("compOutputs");
         for (size_t k = 0; k < out_uid[i].size(); ++k) {
@@ -475,7 +497,8 @@ class Writer {
           if (s < 0) fail(n.id, slot, "connection to missing node '" + c.node + "'");
           int k = c.output.empty() ? 0 : defs[s]->output_index(c.output);
           if (k < 0 || k >= static_cast<int>(out_uid[s].size()))
-            fail(n.id, slot, "connection to missing output '" + c.output + "' of node '" + c.node + "'");
+            fail(n.id, slot,
+                 "connection to missing output '" + c.output + "' of node '" + c.node + "'");
           auto e = cs.append_child("connection");
           add_v(e, "identifier", slot);
           add_v(e, "connRef", node_uid[s]);
@@ -508,7 +531,8 @@ class Writer {
         if (n.custom_def && n.type == kValueInputType) {
           auto it = param_uid.find(ident);
           if (it == param_uid.end())
-            fail(n.id, "identifier", "value input node refers to missing graph parameter '" + ident + "'");
+            fail(n.id, "identifier",
+                 "value input node refers to missing graph parameter '" + ident + "'");
           add_v(br, "entry", it->second);
           own = {"identifier"};
         } else {
@@ -521,7 +545,8 @@ class Writer {
           add_v(pi, "isConnectable", "1");
           add_v(pi, "type", color ? "1" : "2");
           if (auto it = n.params.find("default"); it != n.params.end())
-            write_constant(pi.append_child("defaultValue"), it->second.value, true, n.id, "default");
+            write_constant(pi.append_child("defaultValue"), it->second.value, true, n.id,
+                           "default");
           auto w = pi.append_child("defaultWidget");
           add_v(w, "name", "");
           w.append_child("options");

@@ -1,0 +1,198 @@
+#include "sbs/sbs_info.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "sbs/sbs_reader.h"
+#include "sbs/sbs_writer.h"
+
+namespace mm {
+namespace {
+
+// First difference between two graphs (GUI layout is not part of Graph equality).
+std::string graph_diff(const Graph& a, const Graph& b) {
+  if (a.name != b.name) return "name differs";
+  if (a.doc != b.doc) return "description differs";
+  if (a.params != b.params) return "exposed parameters differ";
+  if (a.base_params != b.base_params) return "base parameters differ";
+  if (a.nodes.size() != b.nodes.size()) return "node count differs";
+  for (size_t i = 0; i < a.nodes.size(); ++i)
+    if (!(a.nodes[i] == b.nodes[i])) return "node " + a.nodes[i].id + " differs";
+  return "differs";
+}
+
+int count_functions(const Graph& g) {
+  int n = 0;
+  for (const auto& node : g.nodes) {
+    for (const auto& [name, p] : node.params) n += p.function ? 1 : 0;
+    if (node.fxmap)
+      for (const auto& f : node.fxmap->nodes) n += static_cast<int>(f.dynamic.size());
+  }
+  for (const auto& [name, p] : g.base_params) n += p.function ? 1 : 0;
+  return n;
+}
+
+std::string one_line(std::string s) {
+  for (auto& c : s)
+    if (c == '\n' || c == '|') c = ' ';
+  return s;
+}
+
+}  // namespace
+
+SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& display_name) {
+  SbsFileInfo info;
+  info.file = display_name.empty() ? file.string() : display_name;
+  Package pkg;
+  try {
+    pkg = read_sbs_file(file);
+    info.read_ok = true;
+  } catch (const UserError& e) {
+    info.strict_error = e.diagnostic().to_string();
+    if (!display_name.empty()) {
+      auto pos = info.strict_error.find(file.string());
+      if (pos != std::string::npos)
+        info.strict_error.replace(pos, file.string().size(), display_name);
+    }
+  }
+  if (!info.read_ok) {
+    SbsReadOptions relaxed;
+    relaxed.allow_outside_paths = true;
+    try {
+      pkg = read_sbs_file(file, relaxed);
+      info.read_relaxed = true;
+    } catch (const UserError&) {
+      return info;
+    }
+  }
+  info.format_version = pkg.format_version;
+  for (const auto& d : pkg.dependencies) info.dependencies.push_back(d.path);
+  info.functions = static_cast<int>(pkg.functions.size());
+  info.resources = static_cast<int>(pkg.resources.size());
+  std::string rt_error;
+  Package back;
+  try {
+    SbsReadOptions relaxed;
+    relaxed.allow_outside_paths = true;
+    back = read_sbs(write_sbs(pkg), info.file + " (rewritten)", relaxed);
+  } catch (const UserError& e) {
+    rt_error = e.diagnostic().to_string();
+  }
+  const Catalog& cat = Catalog::builtin();
+  for (size_t i = 0; i < pkg.graphs.size(); ++i) {
+    const Graph& g = pkg.graphs[i];
+    SbsGraphInfo gi;
+    gi.name = g.name;
+    gi.nodes = static_cast<int>(g.nodes.size());
+    gi.functions = count_functions(g);
+    for (const auto& n : g.nodes) {
+      const NodeDef* def = node_def(n, cat);
+      std::string kind = def ? std::string(node_kind_name(def->kind)) : "unknown";
+      if (n.custom_def) {
+        kind = "custom " + kind;
+        ++gi.unknown[n.type];
+      }
+      ++gi.by_kind[kind];
+      if (n.fxmap) ++gi.fxmaps;
+    }
+    if (!rt_error.empty()) {
+      gi.round_trip_error = rt_error;
+    } else if (i >= back.graphs.size()) {
+      gi.round_trip_error = "graph missing after the round trip";
+    } else if (back.graphs[i] == g) {
+      gi.round_trip = true;
+    } else {
+      gi.round_trip_error = graph_diff(g, back.graphs[i]);
+    }
+    info.graphs.push_back(std::move(gi));
+  }
+  return info;
+}
+
+std::string format_sbs_info(const SbsFileInfo& info) {
+  std::ostringstream os;
+  os << info.file << ": format " << (info.format_version.empty() ? "?" : info.format_version)
+     << "\n";
+  if (!info.read_ok) os << "  strict read failed: " << info.strict_error << "\n";
+  if (!info.read_ok && !info.read_relaxed) return os.str();
+  if (!info.read_ok) os << "  (read with paths allowed to leave the package folder)\n";
+  os << "  dependencies (" << info.dependencies.size() << "):";
+  for (const auto& d : info.dependencies) os << " " << d;
+  os << "\n  functions: " << info.functions << ", resources: " << info.resources << "\n";
+  for (const auto& g : info.graphs) {
+    os << "  graph " << g.name << ": " << g.nodes << " nodes (";
+    bool first = true;
+    for (const auto& [k, n] : g.by_kind) {
+      os << (first ? "" : ", ") << n << " " << k;
+      first = false;
+    }
+    os << "), " << g.functions << " function graphs, " << g.fxmaps << " FX-maps, round trip "
+       << (g.round_trip ? "ok" : "FAILED: " + g.round_trip_error) << "\n";
+    if (!g.unknown.empty()) {
+      os << "    not in the catalog:";
+      for (const auto& [t, n] : g.unknown)
+        os << " " << t << (n > 1 ? " x" + std::to_string(n) : "");
+      os << "\n";
+    }
+  }
+  return os.str();
+}
+
+std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".sbs") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::ostringstream os, rows;
+  int n_strict = 0, n_relaxed = 0, n_graphs = 0, n_rt = 0, n_nodes = 0;
+  std::map<std::string, int> kinds, unknown;
+  for (const auto& f : files) {
+    std::string rel = fs::relative(f, dir).generic_string();
+    SbsFileInfo info = sbs_file_info(f, rel);
+    n_strict += info.read_ok;
+    n_relaxed += info.read_ok || info.read_relaxed;
+    std::string read = info.read_ok        ? "ok"
+                       : info.read_relaxed ? "refused by default: " + one_line(info.strict_error) +
+                                                 " (read with outside paths allowed)"
+                                           : "FAILED: " + one_line(info.strict_error);
+    rows << "| `" << rel << "` | " << info.format_version << " | " << read << " | | | | | |\n";
+    for (const auto& g : info.graphs) {
+      ++n_graphs;
+      n_rt += g.round_trip;
+      n_nodes += g.nodes;
+      std::string k, u;
+      for (const auto& [kind, n] : g.by_kind) {
+        k += (k.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
+        kinds[kind] += n;
+      }
+      for (const auto& [t, n] : g.unknown) {
+        u += (u.empty() ? "" : ", ") + ("`" + t + "`") + (n > 1 ? " ×" + std::to_string(n) : "");
+        unknown[t] += n;
+      }
+      rows << "| | | | " << one_line(g.name) << " | " << g.nodes << " | " << k << " | "
+           << (u.empty() ? "—" : one_line(u)) << " | "
+           << (g.round_trip ? "ok" : "FAILED: " + one_line(g.round_trip_error)) << " |\n";
+    }
+  }
+  os << "# .sbs corpus coverage\n\n"
+     << "Generated by `multimat info --markdown "
+     << "<corpus dir>` over the " << files.size()
+     << " packages of `shared/corpus/sbs`; do not edit by hand.\n\n"
+     << "- files read with the default options: " << n_strict << " / " << files.size() << "\n"
+     << "- files read when dependency/resource paths may leave the package folder: " << n_relaxed
+     << " / " << files.size() << "\n"
+     << "- graphs: " << n_graphs << ", nodes: " << n_nodes << "\n"
+     << "- graphs identical after IR -> .sbs -> IR: " << n_rt << " / " << n_graphs << "\n"
+     << "- nodes by kind:";
+  for (const auto& [k, n] : kinds) os << " " << n << " " << k << ";";
+  os << "\n- distinct node types not in the catalog (kept as custom nodes): " << unknown.size()
+     << "\n\n"
+     << "| file | format | read | graph | nodes | nodes by kind | not in the catalog | round trip "
+        "|\n"
+     << "|---|---|---|---|---|---|---|---|\n"
+     << rows.str();
+  return os.str();
+}
+
+}  // namespace mm

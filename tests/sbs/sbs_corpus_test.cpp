@@ -1,0 +1,212 @@
+// Walks the 89 real packages of the corpus: every file reads, every graph round-trips through
+// the .sbs writer (and CompactSBS when available) unchanged, and nothing of the source is lost.
+#include <gtest/gtest.h>
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/file_util.h"
+#include "sbs/sbs_reader.h"
+#include "sbs/sbs_writer.h"
+
+namespace fs = std::filesystem;
+using namespace mm;
+
+namespace {
+
+fs::path corpus_dir() {
+  return fs::path(MM_SHARED_DIR) / "corpus" / "sbs";
+}
+
+std::vector<fs::path> corpus_files() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(corpus_dir()))
+    if (e.is_regular_file() && e.path().extension() == ".sbs") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Options for the corpus: its packages link files outside their folders (user temp folders,
+// sibling projects), which the reader refuses by default.
+SbsReadOptions corpus_options() {
+  SbsReadOptions o;
+  o.allow_outside_paths = true;
+  return o;
+}
+
+}  // namespace
+
+TEST(SbsCorpus, EveryFileReads) {
+  auto files = corpus_files();
+  ASSERT_EQ(files.size(), 89u);
+  int graphs = 0;
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    try {
+      Package p = read_sbs_file(f, corpus_options());
+      graphs += static_cast<int>(p.graphs.size());
+    } catch (const UserError& e) {
+      ADD_FAILURE() << e.diagnostic().to_string();
+    }
+  }
+  EXPECT_EQ(graphs, 233);
+}
+
+namespace {
+
+// What the source XML holds per graph, counted independently of the reader.
+struct SourceCounts {
+  std::string name;
+  int nodes = 0, connections = 0, params = 0, functions = 0;
+};
+
+std::vector<SourceCounts> count_source(const std::string& xml) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_string(xml.c_str()));
+  std::vector<SourceCounts> out;
+  for (auto x : doc.select_nodes("//graph")) {
+    auto g = x.node();
+    SourceCounts c;
+    c.name = g.child("identifier").attribute("v").value();
+    for (auto cn : g.child("compNodes").children("compNode")) {
+      ++c.nodes;
+      for (auto conns : {cn.child("connections"), cn.child("connexions")})
+        for (auto e : conns.children()) (void)e, ++c.connections;
+      auto impl = cn.child("compImplementation").first_child();
+      // A parameter written twice counts once (the reader keeps the last one).
+      std::map<std::string, pugi::xml_node> kept;
+      for (auto p : impl.child("parameters").children("parameter"))
+        kept[p.child("name").attribute("v").value()] = p;
+      for (auto p : impl.child("paramsArrays").children("paramsArray"))
+        kept[p.child("name").attribute("v").value()] = p;
+      c.params += static_cast<int>(kept.size());
+      for (auto& [name, p] : kept)
+        c.functions += static_cast<int>(p.select_nodes(".//dynamicValue").size());
+      // FX-map data elements (possibly shared by several FX-map nodes).
+      c.functions += static_cast<int>(
+          impl.child("paramsGraphs").select_nodes(".//paramsGraphData//dynamicValue").size());
+    }
+    c.functions +=
+        static_cast<int>(g.child("baseParameters").select_nodes(".//dynamicValue").size());
+    out.push_back(c);
+  }
+  return out;
+}
+
+SourceCounts count_ir(const Graph& g) {
+  SourceCounts c;
+  c.name = g.name;
+  for (const auto& n : g.nodes) {
+    ++c.nodes;
+    c.connections += static_cast<int>(n.inputs.size());
+    for (const auto& [name, p] : n.params) {
+      // Output nodes and the interface params of input nodes come from graphoutput/paraminput.
+      bool from_interface =
+          n.type == "output" ||
+          ((n.type == "input_color" || n.type == "input_grayscale" || n.type == kValueInputType) &&
+           (name == "identifier" || name == "label" || name == "default"));
+      if (!from_interface) ++c.params;
+      if (p.function) ++c.functions;
+    }
+    if (n.fxmap) {
+      std::set<const FunctionGraph*> unique;  // FX-map nodes may share their data
+      for (const auto& f : n.fxmap->nodes)
+        for (const auto& [name, fn] : f.dynamic) unique.insert(fn.get());
+      c.functions += static_cast<int>(unique.size());
+    }
+  }
+  for (const auto& [name, p] : g.base_params)
+    if (p.function) ++c.functions;
+  return c;
+}
+
+// First difference between two graphs, for failure messages.
+std::string explain_diff(const Graph& a, const Graph& b) {
+  if (a.name != b.name) return "name " + a.name + " vs " + b.name;
+  if (a.doc != b.doc) return "doc";
+  if (a.params != b.params) {
+    for (size_t i = 0; i < std::min(a.params.size(), b.params.size()); ++i)
+      if (!(a.params[i] == b.params[i])) return "param " + a.params[i].id;
+    return "param count";
+  }
+  if (a.base_params != b.base_params) return "base params";
+  if (a.nodes.size() != b.nodes.size()) return "node count";
+  for (size_t i = 0; i < a.nodes.size(); ++i) {
+    const Node &x = a.nodes[i], &y = b.nodes[i];
+    if (x == y) continue;
+    std::string s = "node " + x.id + "/" + y.id + " (" + x.type + "/" + y.type + "): ";
+    if (x.inputs != y.inputs) return s + "inputs";
+    for (const auto& [k, v] : x.params) {
+      auto it = y.params.find(k);
+      if (it == y.params.end()) return s + "param " + k + " missing";
+      if (!(it->second == v))
+        return s + "param " + k + " " + describe(v.value) + " vs " + describe(it->second.value);
+    }
+    if (x.params.size() != y.params.size()) return s + "extra params";
+    if (x.comment != y.comment) return s + "comment";
+    if (static_cast<bool>(x.fxmap) != static_cast<bool>(y.fxmap)) return s + "fxmap presence";
+    return s + "custom_def or fxmap";
+  }
+  return "?";
+}
+
+}  // namespace
+
+TEST(SbsCorpus, NothingIsLostAndRoundTripIsIdentity) {
+  int graphs = 0, identical = 0;
+  for (const auto& f : corpus_files()) {
+    SCOPED_TRACE(f.string());
+    std::string xml = read_file(f);
+    Package p;
+    try {
+      p = read_sbs_file(f, corpus_options());
+    } catch (const UserError& e) {
+      ADD_FAILURE() << e.diagnostic().to_string();
+      continue;
+    }
+    auto src = count_source(xml);
+    ASSERT_EQ(src.size(), p.graphs.size());
+    for (size_t i = 0; i < src.size(); ++i) {
+      auto ir = count_ir(p.graphs[i]);
+      SCOPED_TRACE(p.graphs[i].name);
+      EXPECT_EQ(ir.nodes, src[i].nodes);
+      EXPECT_EQ(ir.connections, src[i].connections);
+      EXPECT_EQ(ir.params, src[i].params);
+      EXPECT_EQ(ir.functions, src[i].functions);
+    }
+    std::string written = write_sbs(p);
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_string(written.c_str())) << "written XML is not well-formed";
+    Package back;
+    try {
+      back = read_sbs(written, f.string() + " (rewritten)", corpus_options());
+    } catch (const UserError& e) {
+      ADD_FAILURE() << e.diagnostic().to_string();
+      continue;
+    }
+    ASSERT_EQ(back.graphs.size(), p.graphs.size());
+    for (size_t i = 0; i < p.graphs.size(); ++i) {
+      ++graphs;
+      if (back.graphs[i] == p.graphs[i])
+        ++identical;
+      else
+        ADD_FAILURE() << "graph " << p.graphs[i].name << " changed in the round trip: "
+                      << explain_diff(p.graphs[i], back.graphs[i]);
+    }
+    EXPECT_EQ(back.functions, p.functions);
+    EXPECT_EQ(back.resources, p.resources);
+    EXPECT_EQ(back.identifier, p.identifier);
+    // Dependencies: all of the source's are kept, in order (library nodes may add more).
+    ASSERT_GE(back.dependencies.size(), p.dependencies.size());
+    for (size_t i = 0; i < p.dependencies.size(); ++i)
+      EXPECT_EQ(back.dependencies[i], p.dependencies[i]);
+    // Writing is deterministic.
+    EXPECT_EQ(write_sbs(p), written);
+  }
+  EXPECT_EQ(graphs, 233);
+  EXPECT_EQ(identical, graphs);
+}
