@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 
 #include "compact/compact.h"
 #include "core/file_util.h"
 #include "io/image_io.h"
 #include "io/safe_path.h"
+#include "sbs/sbs_reader.h"
 
 namespace mm::cli {
 
@@ -45,10 +47,14 @@ namespace {
 
 LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name) {
   const std::string file = path.string();
-  const std::string text = read_file(path);
   LoadedGraph out;
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   try {
-    out.package = read_compact_package(text, Catalog::builtin(), file);
+    if (ext == ".sbs")
+      out.package = read_sbs_file(path);
+    else
+      out.package = read_compact_package(read_file(path), Catalog::builtin(), file);
   } catch (const UserError& e) {
     rethrow_with(e, file);
   }

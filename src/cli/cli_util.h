@@ -23,8 +23,8 @@ struct LoadedGraph {
   const Graph& graph() const { return package.graphs[index]; }
 };
 
-// Reads a CompactSBS file and picks graph `name` (empty: the only graph). Throws UserError
-// naming the file.
+// Reads a CompactSBS file (or a Substance .sbs package, by extension) and picks graph `name`
+// (empty: the only graph). Throws UserError naming the file.
 LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name = {});
 
 // Loader for bitmap resources of a graph: `pkg:///id?...` names a package resource (its linked

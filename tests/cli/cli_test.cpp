@@ -366,3 +366,21 @@ TEST(Cli, Diff) {
 
 }  // namespace
 }  // namespace mm::test
+
+namespace mm::test {
+namespace {
+
+TEST(Cli, ReadsSbsPackages) {
+  const fs::path sbs =
+      fs::path(MM_SHARED_DIR) / "corpus/sbs/frugbug__sd-nodes-fj/quick_height/quick_height.sbs";
+  if (!fs::exists(sbs)) GTEST_SKIP() << "corpus file not available: " << sbs;
+  CliRun r = run_multimat({"validate", sbs.string()});
+  EXPECT_TRUE(contains(r.out, sbs.string() + ": 14 nodes")) << r.err;
+  // A graph name that the package does not have is an error listing the ones it has.
+  CliRun g = run_multimat({"validate", sbs.string(), "--graph", "nope"});
+  EXPECT_EQ(g.exit_code, 1);
+  EXPECT_TRUE(contains(g.err, "no graph 'nope' in the file (it has: quick_height)"));
+}
+
+}  // namespace
+}  // namespace mm::test
