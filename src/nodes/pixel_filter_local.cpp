@@ -75,21 +75,42 @@ void normal_map(NodeContext& c) {
   const float sy = intensity * static_cast<float>(h) / 256.f * (opengl ? -1.f : 1.f);
   const std::vector<float> zeros = pixel::constant_row(in ? 0 : w, 0.f);
   parallel_rows(c.pool, h, [&](int ya, int yb) {
+    // Per-row scratch (one allocation per band): slopes in contiguous arrays vectorize.
+    std::vector<float> gx(w), gy(w);
     for (int y = ya; y < yb; ++y) {
-      const float* row = in ? in->row(y) : zeros.data();
-      const float* up = in ? in->row(pixel::neighbour(y - 1, h, wy)) : zeros.data();
-      float* o = out.row(y);
-      auto px = [&](int x, int xl) {
-        float hc = row[x];
-        float nx = sx * (row[xl] - hc), ny = sy * (up[x] - hc);
+      const float* __restrict row = in ? in->row(y) : zeros.data();
+      const float* __restrict up = in ? in->row(pixel::neighbour(y - 1, h, wy)) : zeros.data();
+      float* __restrict o = out.row(y);
+      gx[0] = sx * (row[left_of(0, w, wx)] - row[0]);
+      for (int x = 1; x < w; ++x) gx[x] = sx * (row[x - 1] - row[x]);
+      for (int x = 0; x < w; ++x) gy[x] = sy * (up[x] - row[x]);
+      int x = 0;
+#if MM_PIXEL_SSE
+      // Four pixels per step: normalise, then transpose to four RGBA pixels.
+      const __m128 half = _mm_set1_ps(0.5f), one = _mm_set1_ps(1.f);
+      for (; x + 4 <= w; x += 4) {
+        __m128 nx = _mm_loadu_ps(gx.data() + x), ny = _mm_loadu_ps(gy.data() + x);
+        __m128 len2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, nx), _mm_mul_ps(ny, ny)), one);
+        __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
+        __m128 r = _mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, nx), inv), half);
+        __m128 g = _mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, ny), inv), half);
+        __m128 b = _mm_add_ps(_mm_mul_ps(half, inv), half);
+        __m128 a = height_alpha ? _mm_loadu_ps(row + x) : one;
+        _MM_TRANSPOSE4_PS(r, g, b, a);
+        _mm_storeu_ps(o + 4 * x, r);
+        _mm_storeu_ps(o + 4 * x + 4, g);
+        _mm_storeu_ps(o + 4 * x + 8, b);
+        _mm_storeu_ps(o + 4 * x + 12, a);
+      }
+#endif
+      for (; x < w; ++x) {
+        float nx = gx[x], ny = gy[x];
         float inv = 1.f / std::sqrt(nx * nx + ny * ny + 1.f);
         o[4 * x] = 0.5f * nx * inv + 0.5f;
         o[4 * x + 1] = 0.5f * ny * inv + 0.5f;
         o[4 * x + 2] = 0.5f * inv + 0.5f;
-        o[4 * x + 3] = height_alpha ? hc : 1.f;
-      };
-      px(0, left_of(0, w, wx));
-      for (int x = 1; x < w; ++x) px(x, x - 1);
+        o[4 * x + 3] = height_alpha ? row[x] : 1.f;
+      }
     }
   });
 }
