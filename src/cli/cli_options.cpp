@@ -107,6 +107,47 @@ const std::vector<CliOption>& build_table() {
            throw UsageError("option --format: '" + v + "' is not one of png8, png16, exr");
          o.format = v;
        }},
+      {{"--render"},
+       "SCENE",
+       "render.png next to the maps: plane (default), sphere or none",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         if (v != "plane" && v != "sphere" && v != "none")
+           throw UsageError("option --render: '" + v + "' is not one of plane, sphere, none");
+         o.render_scene = v;
+       }},
+      {{"--render-size"},
+       "N",
+       "render.png width and height in pixels, 1 to 8192 (default 512)",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         o.render_size = static_cast<int>(parse_int_option("--render-size", v, 1, 8192));
+       }},
+      {{"--env"},
+       "FILE",
+       "equirectangular EXR lighting the sphere (default: a procedural sky)",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --env: empty path");
+         o.env = v;
+       }},
+      {{"--normal-format"},
+       "FMT",
+       "normal map convention: directx (default, green down) or opengl",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         if (v != "directx" && v != "opengl")
+           throw UsageError("option --normal-format: '" + v + "' is not one of directx, opengl");
+         o.normal_format = v;
+       }},
+      {{"--previews"},
+       "DIR",
+       "write a 140x140 preview PNG of every node to DIR/<node id>.png",
+       {"render"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --previews: empty path");
+         o.previews = v;
+       }},
 
       {{"--json"},
        "",

@@ -12,6 +12,7 @@
 #include "engine/engine.h"
 #include "graph/validate.h"
 #include "io/image_io.h"
+#include "render/render_cli.h"
 
 namespace mm {
 namespace {
@@ -74,6 +75,9 @@ int run_render(const CliOptions& o) {
   for (auto& d : diags)
     if (d.file.empty()) d.file = graph_file;
   if (cli::print_diagnostics(diags) > 0) return kExitBadInput;
+  const RenderCliSettings render_settings{o.render_scene, o.render_size, o.env, o.normal_format,
+                                          o.previews};
+  check_render_settings(render_settings);  // fail before anything is written
 
   EvalOptions eo;
   eo.seed = o.seed;
@@ -150,6 +154,8 @@ int run_render(const CliOptions& o) {
     write_image(p.path, *p.image, bits);
     cli::progress(show, "wrote " + p.path.string());
   }
+  render_outputs(g, r, render_settings, o.output, eo.pool,
+                 [&](const std::string& m) { cli::progress(show, m); });
   return kExitOk;
 }
 
@@ -159,7 +165,8 @@ Subcommand make_render() {
   c.summary = "evaluate a CompactSBS graph and write its output maps";
   c.usage =
       "GRAPH -o DIR [--graph NAME] [--size N] [--seed N] [--input NAME=FILE]... [--format "
-      "png8|png16|exr]";
+      "png8|png16|exr] [--render plane|sphere|none] [--render-size N] [--env FILE.exr] "
+      "[--normal-format directx|opengl] [--previews DIR]";
   c.details =
       "Writes one file per graph output: basecolor, normal, roughness, metallic, height (by "
       "usage),\nothers by identifier. Files are written only when the whole graph evaluated; "

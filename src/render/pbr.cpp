@@ -225,9 +225,9 @@ struct Environment {
   ImagePtr background;  // user map at full resolution; null: procedural sky
 
   V3 specular(V3 r, float alpha) const {
-    // Pick the level whose texel angle matches the lobe width (~alpha radians); level 0's
-    // texels span 2*pi/kEnvWidth.
-    const float lod = std::clamp(std::log2(alpha * kEnvWidth / (2.f * kPi)), 0.f,
+    // Pick the level whose texel angle matches the lobe width: the half-vector lobe spans
+    // ~alpha radians, the reflected lobe twice that; level 0's texels span 2*pi/kEnvWidth.
+    const float lod = std::clamp(std::log2(2.f * alpha * kEnvWidth / (2.f * kPi)), 0.f,
                                  static_cast<float>(levels.size() - 1));
     float u, v;
     dir_to_equirect(r, u, v);
