@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "compact/compact.h"
 #include "core/file_util.h"
 #include "sbs/sbs_reader.h"
 #include "sbs/sbs_writer.h"
@@ -38,7 +39,82 @@ SbsReadOptions corpus_options() {
   return o;
 }
 
+// Files refused with the default options: a dependency or resource path leaves the package
+// folder (sibling projects, user temp folders). Each is expected, with its precise reason.
+const std::map<std::string, std::string> kExpectedStrictFailures = {
+    {"RedpathN__SDTemplate/Templates/CustomDefault.sbs", "dependency"},
+    {"frugbug__sd-nodes-fj/centred_auto_levels/centred_auto_levels.sbs", "dependency"},
+    {"frugbug__sd-nodes-fj/highpass_hq/highpass_hq.sbs", "dependency"},
+    {"frugbug__sd-nodes-fj/material_blend_custom/material_blend_custom.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/autotransform/src/GBT_Autotransform_v3.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/autotransform/tests/Autotransform Tests.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/blend-colorize/examples/Examples_Palatte.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/blend-colorize/examples/GBT_BlendTools_Examples.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/blend-colorize/src/GBT_Palatte.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/blend-colorize/tests/BlendTools.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/blend-colorize/tests/PalatteTest.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/functions/tests/Functions_Test.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/sat-scripts/examples/Example Attributes.sbs",
+     "resource icon-flame-gs"},
+    {"gbtunney__gbt-substance2023/packages/sd-utilities/src/GBT_Angle_Mask.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/sd-utilities/src/GBT_Hex_Tile_Generator.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/sd-utilities/src/GBT_Quantize_Select.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/sd-utilities/src/GBT_Repeater.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/sd-utilities/tests/GBT_Repeater_Tests.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/sd-utilities/tests/Rickrack_Tests.sbs", "dependency"},
+    {"gbtunney__gbt-substance2023/packages/value-processor-utilities/examples/Examples.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/value-processor-utilities/src/"
+     "GBT_Value_Processor_Utilities.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/wallpaper-groups/src/GBT Compound Mirror.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/wallpaper-groups/src/GBT_Radial_Symmetry.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/wallpaper-groups/src/Variant_Catalog.sbs",
+     "resource Resources/gg"},
+    {"gbtunney__gbt-substance2023/packages/wallpaper-groups/src/Wallpaper_Groupsv2.sbs",
+     "dependency"},
+    {"gbtunney__gbt-substance2023/packages/wallpaper-groups/tests/Contact_Sheet_Examples.sbs",
+     "dependency"},
+    {"grondag__Hard-Science-Old/textures/drawn/tiles/bars.sbs",
+     "resource Resources/noise_moderate_0_0"},
+    {"grondag__Hard-Science-Old/textures/procedural/Basalt_multi.sbs",
+     "resource Resources/height_1"},
+    {"grondag__Hard-Science-Old/textures/procedural/Starfield.sbs", "resource Resources/starfield"},
+    {"grondag__Hard-Science-Old/textures/procedural/lava2.sbs", "dependency"},
+};
+
 }  // namespace
+
+TEST(SbsCorpus, StrictReadFailsOnlyAsListed) {
+  int ok = 0, refused = 0;
+  for (const auto& f : corpus_files()) {
+    std::string rel = fs::relative(f, corpus_dir()).generic_string();
+    SCOPED_TRACE(rel);
+    auto it = kExpectedStrictFailures.find(rel);
+    try {
+      read_sbs_file(f);
+      ++ok;
+      EXPECT_EQ(it, kExpectedStrictFailures.end()) << "expected a refusal";
+    } catch (const UserError& e) {
+      ++refused;
+      ASSERT_NE(it, kExpectedStrictFailures.end()) << e.diagnostic().to_string();
+      EXPECT_EQ(e.diagnostic().field, it->second);
+      EXPECT_NE(e.diagnostic().message.find("leaves the package folder"), std::string::npos)
+          << e.diagnostic().message;
+      EXPECT_NE(e.diagnostic().file.find(rel), std::string::npos);
+    }
+  }
+  EXPECT_EQ(ok, 59);
+  EXPECT_EQ(refused, static_cast<int>(kExpectedStrictFailures.size()));
+}
 
 TEST(SbsCorpus, EveryFileReads) {
   auto files = corpus_files();
@@ -144,7 +220,11 @@ std::string explain_diff(const Graph& a, const Graph& b) {
       auto it = y.params.find(k);
       if (it == y.params.end()) return s + "param " + k + " missing";
       if (!(it->second == v))
-        return s + "param " + k + " " + describe(v.value) + " vs " + describe(it->second.value);
+        return s + "param " + k + " " + describe(v.value) + " vs " + describe(it->second.value) +
+               " (inherit " + (v.inherit ? std::to_string(int(*v.inherit)) : "-") + " vs " +
+               (it->second.inherit ? std::to_string(int(*it->second.inherit)) : "-") +
+               ", function " + (v.function ? "yes" : "no") + " vs " +
+               (it->second.function ? "yes" : "no") + ")";
     }
     if (x.params.size() != y.params.size()) return s + "extra params";
     if (x.comment != y.comment) return s + "comment";
@@ -209,4 +289,49 @@ TEST(SbsCorpus, NothingIsLostAndRoundTripIsIdentity) {
   }
   EXPECT_EQ(graphs, 233);
   EXPECT_EQ(identical, graphs);
+}
+
+// CompactSBS writes nodes in topological order and elides parameters equal to their default:
+// compare with nodes sorted by id and such parameters dropped.
+Graph by_id(Graph g) {
+  for (auto& n : g.nodes) {
+    const NodeDef* def = node_def(n, Catalog::builtin());
+    if (!def) continue;
+    for (auto it = n.params.begin(); it != n.params.end();) {
+      const ParamDef* pd = def->find_param(it->first);
+      bool is_default = pd && !it->second.function && it->second.value == pd->default_value &&
+                        (!it->second.inherit || *it->second.inherit == pd->default_inherit);
+      it = is_default ? n.params.erase(it) : std::next(it);
+    }
+  }
+  std::sort(g.nodes.begin(), g.nodes.end(),
+            [](const Node& a, const Node& b) { return a.id < b.id; });
+  return g;
+}
+
+// sbs -> IR -> CompactSBS -> IR is the identity on every corpus graph (up to node order).
+TEST(SbsCorpus, CompactRoundTripIsIdentity) {
+  int graphs = 0, identical = 0;
+  std::vector<std::string> failures;
+  for (const auto& f : corpus_files()) {
+    Package p = read_sbs_file(f, corpus_options());
+    for (const auto& g : p.graphs) {
+      ++graphs;
+      try {
+        Graph back =
+            by_id(read_compact_graph(write_compact_graph(g), Catalog::builtin(), f.string()));
+        Graph src = by_id(g);
+        if (back == src)
+          ++identical;
+        else
+          failures.push_back(f.filename().string() + ": " + g.name + ": " +
+                             explain_diff(src, back));
+      } catch (const UserError& e) {
+        failures.push_back(e.diagnostic().to_string());
+      }
+    }
+  }
+  std::string list;
+  for (size_t i = 0; i < failures.size() && i < 20; ++i) list += failures[i] + "\n";
+  EXPECT_EQ(identical, graphs) << list;
 }
