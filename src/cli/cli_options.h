@@ -31,9 +31,9 @@ struct CliOptions {
   std::optional<uint64_t> memory_budget_mib;
   std::string format = "png8";  // png8 | png16 | exr
   // render: the PBR render and node previews (src/render/render_cli.h)
-  std::string render_scene = "plane";  // --render: plane | sphere | none
-  int render_size = 512;               // --render-size
-  std::string env;                     // --env: equirectangular EXR for the sphere
+  std::string render_scene = "plane";     // --render: plane | sphere | none
+  int render_size = 512;                  // --render-size
+  std::string env;                        // --env: equirectangular EXR for the sphere
   std::string normal_format = "directx";  // --normal-format: directx | opengl
   std::string previews;                   // --previews: directory of per-node PNGs
 
