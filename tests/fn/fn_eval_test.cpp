@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/diagnostic.h"
 #include "core/hash.h"
@@ -485,6 +486,80 @@ TEST(FnEval, OpcodeTableIsFullyImplemented) {
   }
   EXPECT_GT(checked, 40);
   EXPECT_EQ(fn_ops().size(), 97u);  // the reference's 97 opcodes (`instance` is handled apart)
+}
+
+}  // namespace
+}  // namespace mm
+
+namespace mm {
+namespace {
+
+// Random well-wired graphs of table opcodes: compiling and running them either works or gives a
+// UserError; never an internal error, a crash or a wrong-typed result.
+TEST(FnEval, RandomGraphsCompileOrFailCleanly) {
+  std::mt19937 rng(99);
+  Image img(3, 2, 4, 0.5f);
+  const auto& ops = fn_ops();
+  const ValueType types[] = {ValueType::Float, ValueType::Float2, ValueType::Float4,
+                             ValueType::Int,   ValueType::Int2,   ValueType::Bool};
+  int compiled = 0;
+  for (int it = 0; it < 4000; ++it) {
+    FunctionGraph g;
+    int n = 1 + int(rng() % 12);
+    for (int k = 0; k < n; ++k) {
+      FnNode node;
+      if (k < 2 || rng() % 4 == 0) {
+        ValueType t = types[rng() % 6];
+        static const std::map<ValueType, std::string> ops_of = {
+            {ValueType::Float, "const_float1"},  {ValueType::Float2, "const_float2"},
+            {ValueType::Float4, "const_float4"}, {ValueType::Int, "const_int1"},
+            {ValueType::Int2, "const_int2"},     {ValueType::Bool, "const_bool"}};
+        node.op = rng() % 3 ? ops_of.at(t) : (rng() % 2 ? "get_float2" : "get_float1");
+        if (node.op == "get_float2") node.data[node.op] = std::string("$pos");
+        if (node.op == "get_float1") node.data[node.op] = std::string("p");
+        node.type = *implied_result_type(node.op, {});
+      } else {
+        const FnOpInfo& info = ops[rng() % ops.size()];
+        node.op = std::string(info.name);
+        std::map<std::string, ValueType> operand_types;
+        for (auto s : info.slots) {
+          int src = int(rng() % k);
+          node.inputs[std::string(s)] = src;
+          operand_types[std::string(s)] = g.nodes[src].type;
+        }
+        if (info.leaf && node.op.rfind("get_", 0) == 0)
+          node.data[node.op] = std::string(rng() % 2 ? "p" : "$pos");
+        if (node.op.find("swizzle") != std::string::npos && rng() % 2)
+          node.data[node.op] = int32_t(rng() % 3);
+        if (node.op == "set") node.data["set"] = std::string("p");
+        if (node.op.rfind("sample", 0) == 0)
+          node.data[node.op] = Int2{int32_t(rng() % 3), int32_t(rng() % 4)};
+        node.type = implied_result_type(node.op, operand_types).value_or(ValueType::Float);
+      }
+      g.nodes.push_back(std::move(node));
+    }
+    g.root = n - 1;
+    FnEnv env;
+    env.lane_vars = {{"$pos", ValueType::Float2}};
+    env.images = {&img};
+    env.lookup = [](std::string_view name) -> std::optional<Value> {
+      if (name == "p") return 0.25f;
+      return std::nullopt;
+    };
+    try {
+      FnProgram p = compile_function(g, env);
+      FnScratch s;
+      float x[4] = {0.1f, 0.5f, 0.9f, -3.f}, y[4] = {0.2f, 0.7f, 1e9f, NAN};
+      const float* lanes[2] = {x, y};
+      uint64_t keys[4] = {0, 1, 2, 3};
+      p.run({4, lanes, keys}, s);
+      for (int l = 0; l < 4; ++l) EXPECT_EQ(type_of(p.lane_value(s, l)), p.type());
+      EXPECT_EQ(p.type(), g.nodes[g.root].type);
+      ++compiled;
+    } catch (const UserError&) {
+    }
+  }
+  EXPECT_GT(compiled, 400);
 }
 
 }  // namespace
