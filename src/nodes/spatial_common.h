@@ -1,0 +1,227 @@
+#pragma once
+// Helpers shared by the spatial atomic nodes (spatial_*.cpp): the running-sum box filter that
+// makes blurs O(1) per pixel in the radius, line cursors for it, wrap/clamp/matte-aware bilinear
+// taps, transposition and small numeric helpers.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "core/image.h"
+#include "core/thread_pool.h"
+#include "engine/node_context.h"
+
+namespace mm::spatial {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+// Pixel-like parameters are given in pixels of a 256 px image.
+inline double pixel_scale(const NodeContext& c) {
+  return c.width / 256.0;
+}
+
+inline int64_t floor_div(int64_t a, int64_t b) {
+  int64_t q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+inline int64_t mod(int64_t a, int64_t b) {
+  return a - floor_div(a, b) * b;
+}
+
+// The input in `slot`, or a transparent black image of the node's size (Designer reads an
+// unconnected image input as black).
+inline const Image& input_or_zero(const NodeContext& c, int index, Image& storage, int channels) {
+  if (c.inputs[index]) return *c.inputs[index];
+  storage = Image(c.width, c.height, channels);
+  return storage;
+}
+
+// A position along a line of n samples, each `lanes` contiguous floats, sample p at
+// base + p * stride; advancing past the end wraps to the start.
+struct StridedCursor {
+  float* base;
+  int64_t stride;
+  int64_t n;
+  int64_t p = 0;
+  void seek(int64_t q) { p = q; }
+  float* get() const { return base + p * stride; }
+  void next() {
+    if (++p == n) p = 0;
+  }
+};
+
+// A position along a chain of image rows: row r is followed by row (r + shift) mod h, so a
+// sheared line that leaves the right edge continues where it re-enters on the left.
+struct ChainCursor {
+  float* img;
+  int w, h, channels;
+  int shift;
+  int row0;  // first row of the chain
+  int x = 0, row = 0;
+  void seek(int64_t p) {
+    int64_t k = p / w;
+    x = static_cast<int>(p - k * w);
+    row = static_cast<int>(mod(row0 + k * shift, h));
+  }
+  float* get() const { return img + (static_cast<size_t>(row) * w + x) * channels; }
+  void next() {
+    if (++x == w) {
+      x = 0;
+      row += shift;
+      if (row >= h)
+        row -= h;
+      else if (row < 0)
+        row += h;
+    }
+  }
+};
+
+inline constexpr int kMaxLanes = 64;
+
+// Anti-aliased box of half-width r (> 0) on a periodic line of n samples: out(i) is the mean of
+// the piecewise-constant line over [i + 0.5 - r, i + 0.5 + r], i.e. the kernel
+// clamp(r + 0.5 - |k|, 0, 1) / 2r. A running sum makes the cost O(1) per sample whatever r;
+// radii over the line length add whole periods. Computes outputs [i0, i1); `lanes` <= kMaxLanes
+// interleaved channels are filtered independently. r < 0.5 degenerates to the identity.
+template <class Src, class Dst>
+void box_line(Src a, Src b, Dst o, int64_t n, int lanes, double r, int64_t i0, int64_t i1) {
+  const int64_t ja = static_cast<int64_t>(std::floor(0.5 + r));
+  const int64_t jb = static_cast<int64_t>(std::floor(0.5 - r));
+  const double ta = 0.5 + r - static_cast<double>(ja);
+  const double tb = 0.5 - r - static_cast<double>(jb);
+  const double inv = 1.0 / (2.0 * r);
+  const int64_t cnt = ja - jb;  // samples fully inside the window: [i + jb, i + ja)
+  const int64_t full = cnt / n, rem = cnt % n;
+  double acc[kMaxLanes];
+  for (int l = 0; l < lanes; ++l) acc[l] = 0.0;
+  if (full > 0) {
+    a.seek(0);
+    for (int64_t k = 0; k < n; ++k, a.next()) {
+      const float* p = a.get();
+      for (int l = 0; l < lanes; ++l) acc[l] += p[l];
+    }
+    for (int l = 0; l < lanes; ++l) acc[l] *= static_cast<double>(full);
+  }
+  a.seek(mod(i0 + jb, n));
+  for (int64_t k = 0; k < rem; ++k, a.next()) {
+    const float* p = a.get();
+    for (int l = 0; l < lanes; ++l) acc[l] += p[l];
+  }
+  // `a` now sits at i0 + ja (cnt = full * n + rem).
+  b.seek(mod(i0 + jb, n));
+  o.seek(i0);
+  for (int64_t i = i0; i < i1; ++i) {
+    const float* pa = a.get();
+    const float* pb = b.get();
+    float* po = o.get();
+    for (int l = 0; l < lanes; ++l) {
+      po[l] = static_cast<float>((acc[l] + ta * pa[l] - tb * pb[l]) * inv);
+      acc[l] += static_cast<double>(pa[l]) - static_cast<double>(pb[l]);
+    }
+    a.next();
+    b.next();
+    o.next();
+  }
+}
+
+// Box-filters every row of `src` into `dst` (same size) with half-width r pixels, wrapping.
+inline void box_rows(const Image& src, Image& dst, double r, ThreadPool& pool) {
+  const int w = src.width(), c = src.channels();
+  float* s = const_cast<float*>(src.data());
+  parallel_rows(pool, src.height(), [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float* row = s + static_cast<size_t>(y) * w * c;
+      StridedCursor in{row, c, w}, out{dst.row(y), c, w};
+      box_line(in, in, out, w, c, r, 0, w);
+    }
+  });
+}
+
+// Box-filters every column: bands of up to kMaxLanes floats walk down the rows together, so
+// memory is read row by row.
+inline void box_columns(const Image& src, Image& dst, double r, ThreadPool& pool) {
+  const int64_t row_floats = static_cast<int64_t>(src.width()) * src.channels();
+  const int64_t bands = (row_floats + kMaxLanes - 1) / kMaxLanes;
+  float* s = const_cast<float*>(src.data());
+  pool.parallel_for(bands, [&](int64_t b0, int64_t b1) {
+    for (int64_t b = b0; b < b1; ++b) {
+      int64_t x0 = b * kMaxLanes;
+      int lanes = static_cast<int>(std::min<int64_t>(kMaxLanes, row_floats - x0));
+      StridedCursor in{s + x0, row_floats, src.height()};
+      StridedCursor out{dst.data() + x0, row_floats, src.height()};
+      box_line(in, in, out, src.height(), lanes, r, 0, src.height());
+    }
+  });
+}
+
+// Transposed copy (w x h -> h x w).
+inline Image transpose(const Image& src, ThreadPool& pool) {
+  const int w = src.width(), h = src.height(), c = src.channels();
+  Image out(h, w, c);
+  constexpr int kTile = 32;
+  parallel_rows(pool, (w + kTile - 1) / kTile, [&](int t0, int t1) {
+    for (int tx = t0; tx < t1; ++tx) {
+      int xa = tx * kTile, xb = std::min(w, xa + kTile);
+      for (int ya = 0; ya < h; ya += kTile) {
+        int yb = std::min(h, ya + kTile);
+        for (int x = xa; x < xb; ++x) {
+          float* o = out.row(x);
+          for (int y = ya; y < yb; ++y) std::memcpy(o + y * c, src.at(x, y), sizeof(float) * c);
+        }
+      }
+    }
+  });
+  return out;
+}
+
+// How a bilinear tap outside the image along one axis is resolved.
+enum class Edge : uint8_t { Wrap, Clamp, Matte };
+
+// Index of tap i along an axis of n pixels; -1 means "outside, use the matte".
+inline int edge_index(int i, int n, Edge e) {
+  if (i >= 0 && i < n) return i;
+  switch (e) {
+    case Edge::Wrap:
+      return wrap_index(i, n);
+    case Edge::Clamp:
+      return i < 0 ? 0 : n - 1;
+    case Edge::Matte:
+      return -1;
+  }
+  return -1;
+}
+
+// Bilinear sample at pixel-space position (fx, fy), pixel centres at integers. `matte` holds
+// `channels` floats for Edge::Matte axes (may be null otherwise).
+inline void bilinear_tap(const Image& img, double fx, double fy, Edge ex, Edge ey,
+                         const float* matte, float* out) {
+  const int w = img.width(), h = img.height(), c = img.channels();
+  const double flx = std::floor(fx), fly = std::floor(fy);
+  const float tx = static_cast<float>(fx - flx), ty = static_cast<float>(fy - fly);
+  // Clamp huge coordinates before the int conversion (a wild warp must not overflow).
+  const double lim = 1e9;
+  const int x0 = static_cast<int>(std::clamp(flx, -lim, lim));
+  const int y0 = static_cast<int>(std::clamp(fly, -lim, lim));
+  const int xa = edge_index(x0, w, ex), xb = edge_index(x0 + 1, w, ex);
+  const int ya = edge_index(y0, h, ey), yb = edge_index(y0 + 1, h, ey);
+  auto px = [&](int x, int y) { return (x < 0 || y < 0) ? matte : img.at(x, y); };
+  const float* p00 = px(xa, ya);
+  const float* p10 = px(xb, ya);
+  const float* p01 = px(xa, yb);
+  const float* p11 = px(xb, yb);
+  for (int k = 0; k < c; ++k) {
+    float top = p00[k] + (p10[k] - p00[k]) * tx;
+    float bot = p01[k] + (p11[k] - p01[k]) * tx;
+    out[k] = top + (bot - top) * ty;
+  }
+}
+
+// Wrap on tiled axes (ctx.tiling: 1 horizontal, 2 vertical, 3 both), `other` elsewhere.
+inline Edge edge_x(int tiling, Edge other) {
+  return (tiling & 1) ? Edge::Wrap : other;
+}
+inline Edge edge_y(int tiling, Edge other) {
+  return (tiling & 2) ? Edge::Wrap : other;
+}
+
+}  // namespace mm::spatial

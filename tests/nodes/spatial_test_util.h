@@ -1,0 +1,140 @@
+#pragma once
+// Helpers for the spatial node tests: tiny graphs (graph inputs bound to images built by the
+// test, one node under test) evaluated with the engine, plus image builders and comparisons.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/image.h"
+#include "core/value.h"
+#include "engine/engine.h"
+#include "graph/graph.h"
+
+namespace mm::spatial_test {
+
+inline Image make_gray(int w, int h, const std::function<float(int, int)>& fn) {
+  Image img(w, h, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) *img.at(x, y) = fn(x, y);
+  return img;
+}
+
+inline Image make_color(int w, int h, const std::function<float(int, int, int)>& fn) {
+  Image img(w, h, 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 0; k < 4; ++k) img.at(x, y)[k] = fn(x, y, k);
+  return img;
+}
+
+// Deterministic pseudo-random values in [0, 1) (a hash of the coordinates).
+inline float noise(int x, int y, int k = 0) {
+  uint32_t v = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^
+               static_cast<uint32_t>(k + 1) * 83492791u;
+  v ^= v >> 13;
+  v *= 0x5bd1e995u;
+  v ^= v >> 15;
+  return static_cast<float>(v & 0xffffff) / 16777216.f;
+}
+
+// out(x, y) = in(x - dx, y - dy), wrapping.
+inline Image shifted(const Image& in, int dx, int dy) {
+  Image out(in.width(), in.height(), in.channels());
+  for (int y = 0; y < in.height(); ++y)
+    for (int x = 0; x < in.width(); ++x) {
+      const float* s = in.at_wrap(x - dx, y - dy);
+      for (int k = 0; k < in.channels(); ++k) out.at(x, y)[k] = s[k];
+    }
+  return out;
+}
+
+inline double total(const Image& img, int channel = 0) {
+  double s = 0;
+  for (size_t i = 0; i < img.pixel_count(); ++i) s += img.data()[i * img.channels() + channel];
+  return s;
+}
+
+// Largest absolute difference (images must have the same shape).
+inline float max_diff(const Image& a, const Image& b) {
+  EXPECT_EQ(a.width(), b.width());
+  EXPECT_EQ(a.height(), b.height());
+  EXPECT_EQ(a.channels(), b.channels());
+  if (a.size() != b.size()) return INFINITY;
+  float m = 0.f;
+  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a.data()[i] - b.data()[i]));
+  return m;
+}
+
+// One node under test. Inputs are bound through graph input nodes; the graph size is the
+// first input's size, or 2^size_log2 when there is none. Format float32 so nothing clamps.
+struct SpatialRun {
+  SpatialRun(std::string t, std::map<std::string, Value> p = {},
+             std::map<std::string, Image> in = {})
+      : type(std::move(t)), params(std::move(p)), inputs(std::move(in)) {}
+
+  std::string type;
+  std::map<std::string, Value> params;
+  std::map<std::string, Image> inputs;  // slot -> image (1 channel: gray, 4: color)
+  int size_log2 = 6;
+  int tiling = 3;
+  ResourceLoader loader;
+
+  EvalResult result;
+
+  // Evaluates; fails the test (returning an empty image) unless the node runs, or when
+  // `expect_ok` is false just returns what there is (see `result.diagnostics`).
+  Image run(bool expect_ok = true) {
+    Graph g;
+    g.name = "spatial_test";
+    g.base_params["format"] = Param{Value{int32_t{3}}, nullptr, std::nullopt};
+    g.base_params["tiling"] = Param{Value{int32_t{tiling}}, nullptr, std::nullopt};
+    EvalOptions opts;
+    int lw = size_log2, lh = size_log2;
+    bool sized = false;
+    Node n;
+    n.id = "node";
+    n.type = type;
+    for (const auto& [slot, img] : inputs) {
+      Node in;
+      in.id = "in_" + slot;
+      in.type = img.channels() == 1 ? "input_grayscale" : "input_color";
+      in.params["identifier"] = Param{Value{slot}, nullptr, std::nullopt};
+      g.nodes.push_back(in);
+      n.inputs[slot] = Connection{in.id, ""};
+      opts.inputs[slot] = std::make_shared<Image>(img);
+      if (!sized) {
+        lw = static_cast<int>(std::lround(std::log2(img.width())));
+        lh = static_cast<int>(std::lround(std::log2(img.height())));
+        sized = true;
+      }
+    }
+    for (const auto& [name, v] : params) n.params[name] = Param{v, nullptr, std::nullopt};
+    g.nodes.push_back(n);
+    opts.size_log2 = Int2{lw, lh};
+    opts.load_resource = loader;
+    Engine engine;
+    result = engine.evaluate(g, opts);
+    if (expect_ok) {
+      EXPECT_TRUE(result.ok()) << to_string(result.diagnostics);
+    }
+    ImagePtr img = result.image(g, "node");
+    if (!img) {
+      if (expect_ok) ADD_FAILURE() << "node produced no image: " << to_string(result.diagnostics);
+      return Image();
+    }
+    return *img;
+  }
+
+  // The first error diagnostic about the node under test (empty when there is none).
+  Diagnostic error() const {
+    for (const auto& d : result.diagnostics)
+      if (d.severity == Severity::Error && d.node == "node") return d;
+    return {};
+  }
+};
+
+}  // namespace mm::spatial_test
