@@ -56,6 +56,8 @@ std::vector<FnOpInfo> make_table() {
   add("booleanToFloat1", {"Boolean"});
   add("deg_to_rad", {"deg"});
   add("Discrete_[A,B]", {"A", "B", "Probability"});
+  leaf("2Pi");
+  add("[-1_1]_to_[0_1]", {"Input"});
   return t;
 }
 
@@ -144,6 +146,8 @@ std::optional<ValueType> implied_result_type(std::string_view op,
       {"OddCount", VT::Float},
       {"booleanToFloat1", VT::Float},
       {"deg_to_rad", VT::Float},
+      {"2Pi", VT::Float},
+      {"[-1_1]_to_[0_1]", VT::Float},
   };
   if (auto it = fixed.find(op); it != fixed.end()) return it->second;
   for (int n = 1; n <= 4; ++n) {

@@ -10,6 +10,7 @@
 #include "core/diagnostic.h"
 #include "core/hash.h"
 #include "fn/fn_typecheck.h"
+#include "sbs/sbs_reader.h"
 
 namespace mm {
 
@@ -493,6 +494,10 @@ class Compiler {
     auto x = [&](const char* s) { return operand(s).c[0]; };
     if (op == "Pi") {
       r.c = {fconst(pi)};
+    } else if (op == "2Pi") {
+      r.c = {fconst(2.f * pi)};
+    } else if (op == "[-1_1]_to_[0_1]") {
+      r.c = {f2(Add, f2(Mul, x("Input"), fconst(0.5f)), fconst(0.5f))};
     } else if (op == "Degrees_to_Turn") {
       r.c = {f2(Div, x("input"), fconst(360.f))};
     } else if (op == "deg_to_rad") {
@@ -611,7 +616,7 @@ class Compiler {
             }
           }
           CVal r = graph(f.body, callee, depth + 1);
-          if (r.type != n.type)
+          if (r.type != n.type && !n.data.count(kFnRawTypeKey))
             fail(g, i,
                  "function '" + name + "' returns " + std::string(type_name(r.type)) +
                      ", the call declares " + std::string(type_name(n.type)));

@@ -2,6 +2,7 @@
 
 #include "core/diagnostic.h"
 #include "fn/fn_ops.h"
+#include "sbs/sbs_reader.h"
 
 namespace mm {
 
@@ -119,7 +120,9 @@ class Checker {
       return *ty;
     };
     auto result = [&](ValueType r) {
-      if (n.type != r) fail(i, "", "declares result type " + tn(n.type) + " but computes " + tn(r));
+      // A raw type mask (e.g. 118772 "any" on instance nodes) defers to the computed type.
+      if (n.type != r && !n.data.count(kFnRawTypeKey))
+        fail(i, "", "declares result type " + tn(n.type) + " but computes " + tn(r));
       t.types[i] = r;
     };
     auto data_int = [&](int deflt) -> int {
@@ -303,7 +306,8 @@ class Checker {
   bool check_library(const std::string& op, int i, FnTyping& t, Need& need, Same& same,
                      Result& result) {
     using VT = ValueType;
-    if (op == "Pi") return result(VT::Float), true;
+    if (op == "Pi" || op == "2Pi") return result(VT::Float), true;
+    if (op == "[-1_1]_to_[0_1]") return need("Input", VT::Float), result(VT::Float), true;
     if (op == "Degrees_to_Turn") return need("input", VT::Float), result(VT::Float), true;
     if (op == "deg_to_rad") return need("deg", VT::Float), result(VT::Float), true;
     if (op == "oneminus") return need("x", VT::Float), result(VT::Float), true;
@@ -362,10 +366,11 @@ class Checker {
               fail(i, slot, "expected " + tn(p->type) + ", got " + tn(t.types[src]));
           }
           for (const auto& q : f.inputs) t.slot_types[i][q.id] = q.type;
-          if (n.type != f.type)
+          if (n.type != f.type && !n.data.count(kFnRawTypeKey))
             fail(i, "",
                  "declares result type " + tn(n.type) + " but function '" + name + "' returns " +
                      tn(f.type));
+          t.types[i] = f.type;
           return;
         }
     // A library function implemented natively: check it as that opcode.
@@ -376,6 +381,7 @@ class Checker {
     FnNode as_op = n;
     as_op.op = name;
     as_op.data.clear();
+    if (auto raw = n.data.find(kFnRawTypeKey); raw != n.data.end()) as_op.data.insert(*raw);
     check_node(i, as_op, t);
   }
 
@@ -395,7 +401,8 @@ bool is_library_function(std::string_view name) {
   for (const char* l :
        {"Pi", "Degrees_to_Turn", "deg_to_rad", "oneminus", "[0_1]_to_[1_0]", "booleanToFloat1",
         "Equality_Boolean", "ParityTest", "EvenCount", "OddCount", "RotationMatrix", "ScaleMatrix",
-        "rotate_position", "directionToNormal", "GlobalRandom", "Discrete_[A,B]"})
+        "rotate_position", "directionToNormal", "GlobalRandom", "Discrete_[A,B]", "2Pi",
+        "[-1_1]_to_[0_1]"})
     if (name == l) return true;
   return false;
 }

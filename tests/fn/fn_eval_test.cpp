@@ -485,7 +485,7 @@ TEST(FnEval, OpcodeTableIsFullyImplemented) {
     }
   }
   EXPECT_GT(checked, 40);
-  EXPECT_EQ(fn_ops().size(), 97u);  // the reference's 97 opcodes (`instance` is handled apart)
+  EXPECT_EQ(fn_ops().size(), 99u);  // the reference's 97 + 2Pi, [-1_1]_to_[0_1] (corpus)
 }
 
 }  // namespace
