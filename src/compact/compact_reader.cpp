@@ -416,9 +416,12 @@ class Reader {
         out.push_back(p);
       }
     };
+    bool with_common = true;
     for (const auto& [k, v] : entries(y, "interface")) {
       std::string field = "interface." + k;
-      if (k == "kind") {
+      if (k == "common") {
+        with_common = boolean(v, field);
+      } else if (k == "kind") {
         std::string s = str(v, field);
         if (s == "atomic")
           d.kind = NodeKind::Atomic;
@@ -476,9 +479,17 @@ class Reader {
         }
       } else {
         fail(v, field,
-             "unknown key '" + k + "' (kind, filter, package, graph, inputs, outputs, params)");
+             "unknown key '" + k +
+                 "' (kind, filter, package, graph, inputs, outputs, params, common)");
       }
     }
+    if (with_common)
+      for (const auto& c : cat_.common_params()) {
+        if (d.find_param(c.name))
+          fail(y, "interface.params." + c.name,
+               "'" + c.name + "' is a common parameter (implied unless common: false)");
+        d.params.push_back(c);
+      }
     return std::make_shared<const NodeDef>(std::move(d));
   }
 

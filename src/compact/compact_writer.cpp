@@ -177,8 +177,21 @@ class Writer {
     };
     if (!d.inputs.empty()) parts.push_back("inputs: " + ports(d.inputs));
     if (!d.outputs.empty()) parts.push_back("outputs: " + ports(d.outputs));
+    // Interfaces read from .sbs files end with the catalog's common parameters: those are
+    // implied (the reader appends them) unless `common: false` says the type has none.
+    const auto& common = cat_.common_params();
+    size_t own = d.params.size();
+    bool with_common = d.params.size() >= common.size();
+    for (size_t i = 0; with_common && i < common.size(); ++i) {
+      const ParamDef& p = d.params[d.params.size() - common.size() + i];
+      with_common = p.name == common[i].name && p.type == common[i].type &&
+                    p.default_value == common[i].default_value &&
+                    p.enum_labels == common[i].enum_labels;
+    }
+    if (with_common) own -= common.size();
     std::vector<std::string> ps;
-    for (const auto& p : d.params) {
+    for (size_t pi = 0; pi < own; ++pi) {
+      const ParamDef& p = d.params[pi];
       std::string t(type_name(p.type));
       bool plain_default = p.default_value == zero_value(p.type);
       if (type_of(p.default_value) != p.type)
@@ -198,6 +211,7 @@ class Writer {
       }
     }
     if (!ps.empty()) parts.push_back("params: {" + join(ps) + "}");
+    if (!with_common) parts.push_back("common: false");
     return "{" + join(parts) + "}";
   }
 
@@ -426,8 +440,9 @@ class Writer {
         if (it != g.base_params.end())
           bs.push_back(pd.name + ": " + param_text(it->second, pd, {}, "base_params." + pd.name));
       }
-      for (const auto& [name, p] : g.base_params)
-        if (!std::any_of(cat_.common_params().begin(), cat_.common_params().end(),
+      for (const auto& entry : g.base_params)
+        if (const std::string& name = entry.first;
+            !std::any_of(cat_.common_params().begin(), cat_.common_params().end(),
                          [&](const ParamDef& d) { return d.name == name; }))
           fail({}, "base_params." + name, "'" + name + "' is not a base parameter");
       out += "base_params: {" + join(bs) + "}\n";

@@ -188,6 +188,8 @@ class Gen {
       p.default_value = chance(0.5) ? zero_value(p.type) : value(p.type, &p);
       d.params.push_back(p);
     }
+    if (chance(0.7))
+      for (const auto& c : cat_.common_params()) d.params.push_back(c);
     return std::make_shared<const NodeDef>(d);
   }
 
@@ -322,8 +324,7 @@ void check_graph(const Graph& g, const Catalog& cat, uint32_t seed) {
   try {
     text = write_compact_graph(g, cat);
     Graph back = read_compact_graph(text, cat);
-    ASSERT_TRUE(back == g) << "seed " << seed << ": " << first_difference(back, g) << "\n"
-                           << text;
+    ASSERT_TRUE(back == g) << "seed " << seed << ": " << first_difference(back, g) << "\n" << text;
     ASSERT_EQ(write_compact_graph(back, cat), text) << "seed " << seed;
     for (const auto& n : g.nodes) {
       std::string line = write_compact_node(n, cat);

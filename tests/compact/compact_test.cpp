@@ -291,6 +291,8 @@ std::shared_ptr<const NodeDef> custom_def() {
   m.default_value = int32_t{0};
   m.enum_labels = {"square", "disc"};
   d.params = {x, s, m};
+  // As the .sbs reader builds it: the catalog's common parameters follow the type's own.
+  for (const auto& c : cat().common_params()) d.params.push_back(c);
   return std::make_shared<const NodeDef>(d);
 }
 
@@ -323,6 +325,19 @@ TEST(CompactWriter, CustomNodesCarryTheirInterfaceOnce) {
   EXPECT_EQ(back, expected);
   EXPECT_EQ(back.nodes[1].custom_def->params[0].default_value, Value(int32_t{10}));
   expect_identity(expected);
+  // Common parameters of custom nodes are elided against the catalog's defaults.
+  Node c = expected.nodes[1];
+  c.params["outputsize"] = Param{Int2{1, 1}, nullptr, std::nullopt};
+  EXPECT_NE(write_compact_node(c, cat()).find("outputsize: [1, 1]"), std::string::npos);
+  EXPECT_EQ(read_compact_node(write_compact_node(c, cat()), cat()), c);
+  // A custom type without the common parameters says so.
+  NodeDef bare = *custom_def();
+  bare.params.resize(3);
+  c.custom_def = std::make_shared<const NodeDef>(bare);
+  c.params.erase("outputsize");
+  EXPECT_NE(write_compact_node(c, cat()).find(", common: false}"), std::string::npos)
+      << write_compact_node(c, cat());
+  EXPECT_EQ(read_compact_node(write_compact_node(c, cat()), cat()), c);
   // On its own a custom node always carries its interface.
   EXPECT_EQ(read_compact_node(write_compact_node(expected.nodes[1], cat()), cat()),
             expected.nodes[1]);

@@ -1,0 +1,1 @@
+- {id: n1, type: output, usage: baseColor, in: {inputNodeOutput: n0.x}}
