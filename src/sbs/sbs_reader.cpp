@@ -217,6 +217,12 @@ class Reader {
     throw UserError(d);
   }
 
+  const ParamDef* common_def(const std::string& name) const {
+    for (const auto& p : cat_.common_params())
+      if (p.name == name) return &p;
+    return nullptr;
+  }
+
   void note(const std::string& node, const std::string& msg) {
     if (!opt_.notes) return;
     Diagnostic d;
@@ -456,7 +462,56 @@ class Reader {
     } else if (!fg.nodes.empty()) {
       fail(node, field, "function graph without a root node");
     }
-    return fg;
+    return operands_first(std::move(fg), node, field);
+  }
+
+  // Node order inside a function graph carries no meaning in Substance; the IR keeps a
+  // canonical one: operands before their users (stable post-order from the nodes in file
+  // order), so that every text form that writes expressions bottom-up round-trips exactly.
+  FunctionGraph operands_first(FunctionGraph fg, const std::string& node,
+                               const std::string& field) {
+    const int n = static_cast<int>(fg.nodes.size());
+    std::vector<int> state(n, 0), order;
+    order.reserve(n);
+    for (int start = 0; start < n; ++start) {
+      if (state[start]) continue;
+      std::vector<std::pair<int, std::vector<int>>> st;
+      auto deps = [&](int i) {
+        std::vector<int> d;
+        for (const auto& [slot, src] : fg.nodes[i].inputs) d.push_back(src);
+        std::reverse(d.begin(), d.end());
+        return d;
+      };
+      st.emplace_back(start, deps(start));
+      state[start] = 1;
+      while (!st.empty()) {
+        auto& [i, pending] = st.back();
+        if (pending.empty()) {
+          state[i] = 2;
+          order.push_back(i);
+          st.pop_back();
+          continue;
+        }
+        int j = pending.back();
+        pending.pop_back();
+        if (state[j] == 1) fail(node, field, "function graph has a cycle");
+        if (state[j] == 0) {
+          state[j] = 1;
+          st.emplace_back(j, deps(j));
+        }
+      }
+    }
+    std::vector<int> new_index(n);
+    for (int k = 0; k < n; ++k) new_index[order[k]] = k;
+    FunctionGraph out;
+    out.nodes.reserve(n);
+    for (int k = 0; k < n; ++k) {
+      FnNode f = std::move(fg.nodes[order[k]]);
+      for (auto& [slot, src] : f.inputs) src = new_index[src];
+      out.nodes.push_back(std::move(f));
+    }
+    out.root = fg.root >= 0 ? new_index[fg.root] : -1;
+    return out;
   }
 
   // A <parameter>: name and Param (constant or dynamic). `def` may be null.
@@ -482,7 +537,11 @@ class Reader {
       auto r = parse_int(vtext(p.child("relativeTo")));
       if (!r || *r < 0 || *r > 2)
         fail(node, name, "bad relativeTo '" + std::string(vtext(p.child("relativeTo"))) + "'");
-      param.inherit = static_cast<Inherit>(*r);  // 0 absolute, 1 parent, 2 input
+      // 0 absolute, 1 relative to parent, 2 relative to input. The catalog's default
+      // inheritance is left unset (the IR's canonical form; the writer writes it explicitly).
+      Inherit inh = static_cast<Inherit>(*r);
+      const ParamDef* cd = common_def(name);
+      if (!cd || cd->default_inherit != inh) param.inherit = inh;
     }
     return {name, std::move(param)};
   }
@@ -834,8 +893,12 @@ class Reader {
   }
 
   // Does the file's interface of a node fit the catalog definition?
-  static bool fits(const NodeDef& def, pugi::xml_node cn,
-                   const std::vector<std::string>& out_names) {
+  static bool fits(const NodeDef& def, pugi::xml_node cn, const std::vector<std::string>& out_names,
+                   pugi::xml_node impl) {
+    for (auto p : impl.child("parameters").children("parameter"))
+      if (!def.find_param(child_v(p, "name"))) return false;
+    for (auto a : impl.child("paramsArrays").children("paramsArray"))
+      if (!def.find_param(child_v(a, "name"))) return false;
     for (auto conns : {cn.child("connections"), cn.child("connexions")})
       for (auto c : conns.children())
         if (!def.find_input(child_v(c, "identifier"))) return false;
@@ -940,9 +1003,24 @@ class Reader {
         if (auto cv = convert_value(v, color ? ValueType::Float4 : ValueType::Float)) v = *cv;
         node.params["default"].value = v;
       }
+      std::shared_ptr<NodeDef> extended;
       for (auto p : impl.child("parameters").children("parameter")) {
         auto [name, param] = read_parameter(p, def->find_param(child_v(p, "name")), where);
+        if (!def->find_param(name)) {
+          // A parameter the catalog's input node lacks: keep it in a copy of the definition.
+          if (!extended) extended = std::make_shared<NodeDef>(*def);
+          ParamDef pd;
+          pd.name = name;
+          pd.type = type_of(param.value);
+          pd.default_value = zero_value(pd.type);
+          pd.doc = "As found in the file";
+          extended->params.push_back(pd);
+        }
         node.params[name] = std::move(param);
+      }
+      if (extended) {
+        note(where, "input node has parameters the catalog lacks; kept with the file's interface");
+        node.custom_def = extended;
       }
       return node;
     }
@@ -1000,9 +1078,9 @@ class Reader {
     } else {
       fail(where, "compImplementation", "unknown implementation <" + kind + ">");
     }
-    if (def && !fits(*def, cn, out_names)) {
+    if (def && !fits(*def, cn, out_names, impl)) {
       note(where, "'" + custom_name + "' does not match catalog type '" + def->name +
-                      "' (slots or outputs differ); kept with the file's interface");
+                      "' (slots, outputs or parameters differ); kept with the file's interface");
       def = nullptr;
     }
 

@@ -263,10 +263,15 @@ class Writer {
                        const std::string& node) {
     auto e = params.append_child("parameter");
     add_v(e, "name", name);
-    if (p.inherit)
-      add_v(e, "relativeTo", std::to_string(static_cast<int>(*p.inherit)));
-    else if (!common_names_.count(name))
-      add_v(e, "relativeTo", "0");
+    // Common parameters always say how they inherit (unset: the catalog's default).
+    Inherit inh = Inherit::Absolute;
+    if (p.inherit) {
+      inh = *p.inherit;
+    } else {
+      for (const auto& c : cat_.common_params())
+        if (c.name == name) inh = c.default_inherit;
+    }
+    add_v(e, "relativeTo", std::to_string(static_cast<int>(inh)));
     auto pv = e.append_child("paramValue");
     if (p.function)
       write_function_graph(pv.append_child("dynamicValue"), *p.function, node, name);

@@ -26,7 +26,7 @@ const char* kUniform =
     "<compNode><uid v=\"100\"/><GUILayout><gpos v=\"10 20 0\"/></GUILayout>"
     "<compOutputs><compOutput><uid v=\"101\"/><comptype v=\"2\"/></compOutput></compOutputs>"
     "<compImplementation><compFilter><filter v=\"uniform\"/><parameters>"
-    "<parameter><name v=\"outputsize\"/><relativeTo v=\"2\"/><paramValue><constantValueInt2 v=\"1 "
+    "<parameter><name v=\"outputsize\"/><relativeTo v=\"0\"/><paramValue><constantValueInt2 v=\"1 "
     "1\"/></paramValue></parameter>"
     "</parameters></compFilter></compImplementation></compNode>";
 
@@ -74,8 +74,9 @@ TEST(SbsRead, SmallGraphReadsExactly) {
   EXPECT_EQ(*u.gui_pos, (Float2{10, 20}));
   ASSERT_TRUE(u.params.count("outputsize"));
   EXPECT_EQ(u.params.at("outputsize").value, Value(Int2{1, 1}));
+  // relativeTo 0 (absolute) differs from outputsize's default (relative to input): kept.
   ASSERT_TRUE(u.params.at("outputsize").inherit);
-  EXPECT_EQ(*u.params.at("outputsize").inherit, Inherit::RelativeToInput);
+  EXPECT_EQ(*u.params.at("outputsize").inherit, Inherit::Absolute);
   const Node& out = g.nodes[1];
   EXPECT_EQ(out.type, "output");
   EXPECT_EQ(out.id, "output_1");
@@ -106,7 +107,8 @@ TEST(SbsRead, OldNestedValueSyntaxAndConnexions) {
   ASSERT_EQ(g.nodes.size(), 2u);
   // Unsigned values >= 2^31 wrap to int32 like Substance reads them: 3000000000 - 2^32.
   EXPECT_EQ(g.nodes[0].params.at("randomseed").value, Value(int32_t(-1294967296)));
-  EXPECT_EQ(*g.nodes[0].params.at("randomseed").inherit, Inherit::RelativeToParent);
+  // relativeTo 1 (relative to parent) is randomseed's default inheritance: left unset.
+  EXPECT_FALSE(g.nodes[0].params.at("randomseed").inherit);
   EXPECT_EQ(g.nodes[1].inputs.at("inputNodeOutput").node, g.nodes[0].id);
 }
 
