@@ -270,8 +270,8 @@ TEST(Cli, RenderWritesOneFilePerOutput) {
   TempDir dir("mm_cli");
   fs::path g = dir.write("g.yaml", kBlendGraph);
   const fs::path out = dir / "maps";
-  CliRun r = run_multimat(
-      {"render", g.string(), "--size", "16", "--seed", "7", "-j", "2", "-o", out.string()});
+  CliRun r = run_multimat({"render", g.string(), "--size", "16", "--seed", "7", "-j", "2",
+                           "--render", "none", "-o", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // quiet in pipes
   EXPECT_EQ(file_count(out), 2u);

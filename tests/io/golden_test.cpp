@@ -7,6 +7,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "io/image_io.h"
 
@@ -23,16 +26,21 @@ class GoldenTest : public ::testing::Test {
              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
+    // Saved and restored: the update script runs this binary with these set.
+    for (const char* k : kVars)
+      if (const char* v = std::getenv(k)) saved_.emplace_back(k, v);
     setenv("MM_GOLDEN_DIR", (root_ / "golden").c_str(), 1);
     setenv("MM_GOLDEN_FAILURE_DIR", (root_ / "failures").c_str(), 1);
     unsetenv("MM_UPDATE_GOLDENS");
   }
   void TearDown() override {
-    unsetenv("MM_GOLDEN_DIR");
-    unsetenv("MM_GOLDEN_FAILURE_DIR");
-    unsetenv("MM_UPDATE_GOLDENS");
+    for (const char* k : kVars) unsetenv(k);
+    for (const auto& [k, v] : saved_) setenv(k.c_str(), v.c_str(), 1);
     fs::remove_all(root_);
   }
+  static constexpr const char* kVars[] = {"MM_GOLDEN_DIR", "MM_GOLDEN_FAILURE_DIR",
+                                          "MM_UPDATE_GOLDENS"};
+  std::vector<std::pair<std::string, std::string>> saved_;
   static Image ramp() {
     Image img(16, 8, 4);
     for (int y = 0; y < 8; ++y)
