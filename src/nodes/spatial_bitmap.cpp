@@ -48,7 +48,7 @@ Image stretch(const Image& src, int w, int h, bool nearest, ThreadPool& pool) {
   const int c = src.channels();
   const auto tx = stretch_taps(src.width(), w, nearest);
   const auto ty = stretch_taps(src.height(), h, nearest);
-  Image rows(w, src.height(), c);
+  Image rows = Image::uninitialized(w, src.height(), c);
   parallel_rows(pool, src.height(), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* s = src.row(y);

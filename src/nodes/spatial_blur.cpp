@@ -21,24 +21,26 @@ void blur(NodeContext& c) {
     c.fail("params.intensity", "intensity must be a finite value >= 0");
   const double r = intensity * spatial::pixel_scale(c);
   if (r <= 0.5) {  // a one-tap kernel: Designer passes the image through
-    c.set_output(0, std::make_shared<Image>(in));
+    spatial::pass_through(c, 0, in);
     return;
   }
-  Image tmp(in.width(), in.height(), in.channels());
-  spatial::box_rows(in, tmp, r, c.pool);
-  Image& out = c.new_output(0);
-  spatial::box_columns(tmp, out, r, c.pool);
+  // Rows straight into the output, then columns in place: one full-size allocation.
+  Image& out = c.new_output_uninit(0);
+  spatial::box_rows(in, out, r, c.pool);
+  spatial::box_columns_inplace(out, r, c.pool);
 }
 
-// Blur along lines of slope m = dy/dx, |m| <= 1, half-length r pixels along the line.
-void blur_shallow_lines(const Image& in, Image& out, double r, double m, ThreadPool& pool) {
+// Blur along lines of slope m = dy/dx, |m| <= 1, half-length r pixels along the line. Uses two
+// full-size buffers (the sheared image is reused for the result).
+Image blur_shallow_lines(const Image& in, double r, double m, ThreadPool& pool) {
   const int w = in.width(), h = in.height(), ch = in.channels();
   // Rounding the rise over one image width to whole rows makes the sheared rows chain into
   // closed wrapped lines: row k continues on row k + s.
   const int s = static_cast<int>(std::lround(m * w));
   if (s == 0) {
+    Image out = Image::uninitialized(w, h, ch);
     spatial::box_rows(in, out, r, pool);
-    return;
+    return out;
   }
   const double slope = static_cast<double>(s) / w;
   const double rx = r / std::sqrt(1.0 + slope * slope);  // half-length measured along x
@@ -51,7 +53,7 @@ void blur_shallow_lines(const Image& in, Image& out, double r, double m, ThreadP
     shift[x] = static_cast<int>(n);
     frac[x] = static_cast<float>(num - n * w) / static_cast<float>(w);
   }
-  Image sheared(w, h, ch);
+  Image sheared = Image::uninitialized(w, h, ch);
   parallel_rows(pool, h, [&](int k0, int k1) {
     for (int k = k0; k < k1; ++k) {
       float* o = sheared.row(k);
@@ -68,7 +70,7 @@ void blur_shallow_lines(const Image& in, Image& out, double r, double m, ThreadP
   const int64_t len = static_cast<int64_t>(w) * (h / g);
   const int threads = pool.size();
   const int64_t segs = g >= 2 * threads ? 1 : (2 * threads + g - 1) / g;
-  Image blurred(w, h, ch);
+  Image blurred = Image::uninitialized(w, h, ch);
   pool.parallel_for(static_cast<int64_t>(g) * segs, [&](int64_t t0, int64_t t1) {
     for (int64_t t = t0; t < t1; ++t) {
       const int chain = static_cast<int>(t / segs);
@@ -79,7 +81,8 @@ void blur_shallow_lines(const Image& in, Image& out, double r, double m, ThreadP
       box_line(src, src, dst, len, ch, rx, i0, i1);
     }
   });
-  // Unshear: out(x, y) = B(x, y - slope x).
+  // Unshear: out(x, y) = B(x, y - slope x), into the sheared buffer (no longer needed).
+  Image& out = sheared;
   parallel_rows(pool, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
@@ -91,6 +94,7 @@ void blur_shallow_lines(const Image& in, Image& out, double r, double m, ThreadP
       }
     }
   });
+  return sheared;
 }
 
 void dirmotionblur(NodeContext& c) {
@@ -103,21 +107,19 @@ void dirmotionblur(NodeContext& c) {
   if (!std::isfinite(angle)) c.fail("params.mblurangle", "angle must be a finite number");
   const double r = intensity * spatial::pixel_scale(c);
   if (r <= 0.5) {
-    c.set_output(0, std::make_shared<Image>(in));
+    spatial::pass_through(c, 0, in);
     return;
   }
   // The line is symmetric: half a turn covers every direction.
   const double a = spatial::kPi * 2.0 * (angle - std::floor(angle * 2.0) * 0.5);
   const double dx = std::cos(a), dy = std::sin(a);
   if (std::abs(dx) >= std::abs(dy)) {
-    Image& out = c.new_output(0);
-    blur_shallow_lines(in, out, r, dy / dx, c.pool);
+    c.set_output(0, std::make_shared<Image>(blur_shallow_lines(in, r, dy / dx, c.pool)));
   } else {
     // Steep lines: blur the transpose, where they are shallow.
     Image t = spatial::transpose(in, c.pool);
-    Image tb(t.width(), t.height(), t.channels());
-    blur_shallow_lines(t, tb, r, dx / dy, c.pool);
-    c.set_output(0, std::make_shared<Image>(spatial::transpose(tb, c.pool)));
+    t = blur_shallow_lines(t, r, dx / dy, c.pool);
+    c.set_output(0, std::make_shared<Image>(spatial::transpose(t, c.pool)));
   }
 }
 
@@ -126,7 +128,7 @@ void motionblur(NodeContext& c) {
   const Image& in = spatial::input_or_zero(c, 0, zero, c.output_channels[0]);
   const Image* grad = c.inputs[1];
   if (!grad) {  // flat gradient: no motion
-    c.set_output(0, std::make_shared<Image>(in));
+    spatial::pass_through(c, 0, in);
     return;
   }
   const float intensity = c.f("intensity");
@@ -134,7 +136,7 @@ void motionblur(NodeContext& c) {
   const double ca = std::cos(a), sa = std::sin(a);
   const int w = c.width, h = c.height, ch = in.channels();
   const double k = intensity * w / 768.0;
-  Image& out = c.new_output(0);
+  Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     float tap[4];
     for (int y = y0; y < y1; ++y) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "core/image.h"
 #include "core/thread_pool.h"
@@ -34,6 +35,14 @@ inline const Image& input_or_zero(const NodeContext& c, int index, Image& storag
   if (c.inputs[index]) return *c.inputs[index];
   storage = Image(c.width, c.height, channels);
   return storage;
+}
+
+// Outputs input `index` unchanged (shared, no copy), or `fallback` when it is unconnected.
+inline void pass_through(NodeContext& c, int index, const Image& fallback) {
+  if (ImagePtr ref = c.input_ref(index))
+    c.set_output(0, std::move(ref));
+  else
+    c.set_output(0, std::make_shared<Image>(fallback));
 }
 
 // A position along a line of n samples, each `lanes` contiguous floats, sample p at
@@ -137,38 +146,56 @@ inline void box_rows(const Image& src, Image& dst, double r, ThreadPool& pool) {
   });
 }
 
-// Box-filters every column: bands of up to kMaxLanes floats walk down the rows together, so
-// memory is read row by row.
-inline void box_columns(const Image& src, Image& dst, double r, ThreadPool& pool) {
-  const int64_t row_floats = static_cast<int64_t>(src.width()) * src.channels();
+// Box-filters every column in place: bands of up to kMaxLanes floats are copied to a small
+// contiguous scratch (rows walk together, so memory is read row by row) and filtered back.
+inline void box_columns_inplace(Image& img, double r, ThreadPool& pool) {
+  const int h = img.height();
+  const int64_t row_floats = static_cast<int64_t>(img.width()) * img.channels();
   const int64_t bands = (row_floats + kMaxLanes - 1) / kMaxLanes;
-  float* s = const_cast<float*>(src.data());
   pool.parallel_for(bands, [&](int64_t b0, int64_t b1) {
+    std::vector<float> scratch(static_cast<size_t>(h) * kMaxLanes);
     for (int64_t b = b0; b < b1; ++b) {
-      int64_t x0 = b * kMaxLanes;
-      int lanes = static_cast<int>(std::min<int64_t>(kMaxLanes, row_floats - x0));
-      StridedCursor in{s + x0, row_floats, src.height()};
-      StridedCursor out{dst.data() + x0, row_floats, src.height()};
-      box_line(in, in, out, src.height(), lanes, r, 0, src.height());
+      const int64_t x0 = b * kMaxLanes;
+      const int lanes = static_cast<int>(std::min<int64_t>(kMaxLanes, row_floats - x0));
+      for (int y = 0; y < h; ++y)
+        std::memcpy(scratch.data() + static_cast<size_t>(y) * lanes, img.row(y) + x0,
+                    sizeof(float) * lanes);
+      StridedCursor in{scratch.data(), lanes, h};
+      StridedCursor out{img.data() + x0, row_floats, h};
+      box_line(in, in, out, h, lanes, r, 0, h);
     }
   });
 }
 
+// Transposed copy of rows [x0, x1) of the output (source columns), C channels.
+template <int C>
+void transpose_band(const Image& src, Image& out, int x0, int x1) {
+  constexpr int kTile = 16;
+  const int h = src.height();
+  for (int ya = 0; ya < h; ya += kTile) {
+    const int yb = std::min(h, ya + kTile);
+    for (int x = x0; x < x1; ++x) {
+      float* o = out.row(x);
+      for (int y = ya; y < yb; ++y) {
+        const float* s = src.at(x, y);
+        for (int k = 0; k < C; ++k) o[y * C + k] = s[k];
+      }
+    }
+  }
+}
+
 // Transposed copy (w x h -> h x w).
 inline Image transpose(const Image& src, ThreadPool& pool) {
-  const int w = src.width(), h = src.height(), c = src.channels();
-  Image out(h, w, c);
-  constexpr int kTile = 32;
-  parallel_rows(pool, (w + kTile - 1) / kTile, [&](int t0, int t1) {
-    for (int tx = t0; tx < t1; ++tx) {
-      int xa = tx * kTile, xb = std::min(w, xa + kTile);
-      for (int ya = 0; ya < h; ya += kTile) {
-        int yb = std::min(h, ya + kTile);
-        for (int x = xa; x < xb; ++x) {
-          float* o = out.row(x);
-          for (int y = ya; y < yb; ++y) std::memcpy(o + y * c, src.at(x, y), sizeof(float) * c);
-        }
-      }
+  Image out = Image::uninitialized(src.height(), src.width(), src.channels());
+  constexpr int kBand = 16;
+  const int bands = (src.width() + kBand - 1) / kBand;
+  parallel_rows(pool, bands, [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {  // one band at a time keeps both sides in cache
+      const int x0 = b * kBand, x1 = std::min(src.width(), x0 + kBand);
+      if (src.channels() == 4)
+        transpose_band<4>(src, out, x0, x1);
+      else
+        transpose_band<1>(src, out, x0, x1);
     }
   });
   return out;

@@ -114,7 +114,7 @@ void distance(NodeContext& c) {
   const int ch = c.output_channels[0];
 
   const std::vector<int16_t> off = column_offsets(mask, w, h, c.pool);
-  Image& out = c.new_output(0);
+  Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     const int64_t m = 3 * static_cast<int64_t>(w);
     std::vector<int64_t> g(m), s(m), t(m), site(w), fval(w);

@@ -18,7 +18,7 @@ Image halve(const Image& src, ThreadPool& pool) {
   const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
   const int sx = w / nw, sy = h / nh;  // 2 or 1
   const float norm = 1.f / static_cast<float>(sx * sy);
-  Image out(nw, nh, c);
+  Image out = Image::uninitialized(nw, nh, c);
   parallel_rows(pool, nh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
@@ -96,7 +96,7 @@ void transformation(NodeContext& c) {
   const Edge ex = spatial::edge_x(c.tiling, Edge::Matte),
              ey = spatial::edge_y(c.tiling, Edge::Matte);
   const bool nearest = filtering == 1;
-  Image& out = c.new_output(0);
+  Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
@@ -142,7 +142,7 @@ void dyngradient(NodeContext& c) {
     return std::clamp(v, 0.f, 1.f);
   };
   const float fixed = std::clamp(coord, 0.f, 1.f);
-  Image& out = c.new_output(0);
+  Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, c.height, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);

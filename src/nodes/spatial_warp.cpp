@@ -16,7 +16,7 @@ void warp(NodeContext& c) {
   const Image& in = spatial::input_or_zero(c, 0, zero, c.output_channels[0]);
   const Image* grad = c.inputs[1];
   if (!grad) {  // flat gradient: nothing moves
-    c.set_output(0, std::make_shared<Image>(in));
+    spatial::pass_through(c, 0, in);
     return;
   }
   const float intensity = c.f("intensity");
@@ -27,7 +27,7 @@ void warp(NodeContext& c) {
              ey = spatial::edge_y(c.tiling, Edge::Clamp);
   // d_uv = intensity / 256 * N * delta; in pixels that is intensity / 256 * N^2 * delta.
   const double kx = intensity / 256.0 * w * w, ky = intensity / 256.0 * h * h;
-  Image& out = c.new_output(0);
+  Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* g = grad->row(y);
@@ -52,7 +52,7 @@ void directionalwarp(NodeContext& c) {
   if (!std::isfinite(intensity)) c.fail("params.intensity", "intensity must be a finite number");
   if (!std::isfinite(angle)) c.fail("params.warpangle", "angle must be a finite number");
   if (!map || intensity == 0.f) {  // an unconnected intensity map reads as 0: no shift
-    c.set_output(0, std::make_shared<Image>(in));
+    spatial::pass_through(c, 0, in);
     return;
   }
   const int w = c.width, h = c.height, ch = in.channels();
@@ -61,7 +61,7 @@ void directionalwarp(NodeContext& c) {
   const double ux = len * std::cos(a), uy = len * std::sin(a);
   const Edge ex = spatial::edge_x(c.tiling, Edge::Clamp),
              ey = spatial::edge_y(c.tiling, Edge::Clamp);
-  Image& out = c.new_output(0);
+  Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* m = map->row(y);
