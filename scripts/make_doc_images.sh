@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Regenerates the pictures used by the README from the shipped example material.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake --preset release >/dev/null
+cmake --build --preset release -j"$(nproc)" --target multimat
+tmp=$(mktemp -d)
+build/release/multimat render examples/brick_wall.yaml --size 512 --render plane --render-size 384 -o "$tmp/plane"
+build/release/multimat render examples/brick_wall.yaml --size 512 --render sphere --render-size 384 -o "$tmp/sphere"
+mkdir -p docs/images
+cp "$tmp/plane/render.png" docs/images/brick_wall_plane.png
+cp "$tmp/sphere/render.png" docs/images/brick_wall_sphere.png
+cp "$tmp/plane/basecolor.png" docs/images/brick_wall_basecolor.png
+rm -rf "$tmp"
+echo "wrote docs/images/brick_wall_{plane,sphere,basecolor}.png"
