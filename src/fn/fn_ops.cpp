@@ -58,6 +58,7 @@ std::vector<FnOpInfo> make_table() {
   add("Discrete_[A,B]", {"A", "B", "Probability"});
   leaf("2Pi");
   add("[-1_1]_to_[0_1]", {"Input"});
+  add("rotate_vec2", {"vec2", "angle", "pivot"});
   return t;
 }
 
@@ -148,6 +149,7 @@ std::optional<ValueType> implied_result_type(std::string_view op,
       {"deg_to_rad", VT::Float},
       {"2Pi", VT::Float},
       {"[-1_1]_to_[0_1]", VT::Float},
+      {"rotate_vec2", VT::Float2},
   };
   if (auto it = fixed.find(op); it != fixed.end()) return it->second;
   for (int n = 1; n <= 4; ++n) {

@@ -494,6 +494,13 @@ class Compiler {
     auto x = [&](const char* s) { return operand(s).c[0]; };
     if (op == "Pi") {
       r.c = {fconst(pi)};
+    } else if (op == "rotate_vec2") {
+      // Rotation about the pivot by an angle in turns (the corpus feeds angle-widget values).
+      CVal v = operand("vec2"), pv = operand("pivot");
+      Reg a = f2(Mul, x("angle"), fconst(2.f * pi)), c = f1(Cos, a), s = f1(Sin, a);
+      Reg dx = f2(Sub, v.c[0], pv.c[0]), dy = f2(Sub, v.c[1], pv.c[1]);
+      r.c = {f2(Add, pv.c[0], f2(Sub, f2(Mul, c, dx), f2(Mul, s, dy))),
+             f2(Add, pv.c[1], f2(Add, f2(Mul, s, dx), f2(Mul, c, dy)))};
     } else if (op == "2Pi") {
       r.c = {fconst(2.f * pi)};
     } else if (op == "[-1_1]_to_[0_1]") {

@@ -307,6 +307,9 @@ class Checker {
                      Result& result) {
     using VT = ValueType;
     if (op == "Pi" || op == "2Pi") return result(VT::Float), true;
+    if (op == "rotate_vec2")
+      return need("vec2", VT::Float2), need("angle", VT::Float), need("pivot", VT::Float2),
+             result(VT::Float2), true;
     if (op == "[-1_1]_to_[0_1]") return need("Input", VT::Float), result(VT::Float), true;
     if (op == "Degrees_to_Turn") return need("input", VT::Float), result(VT::Float), true;
     if (op == "deg_to_rad") return need("deg", VT::Float), result(VT::Float), true;
@@ -402,7 +405,7 @@ bool is_library_function(std::string_view name) {
        {"Pi", "Degrees_to_Turn", "deg_to_rad", "oneminus", "[0_1]_to_[1_0]", "booleanToFloat1",
         "Equality_Boolean", "ParityTest", "EvenCount", "OddCount", "RotationMatrix", "ScaleMatrix",
         "rotate_position", "directionToNormal", "GlobalRandom", "Discrete_[A,B]", "2Pi",
-        "[-1_1]_to_[0_1]"})
+        "[-1_1]_to_[0_1]", "rotate_vec2"})
     if (name == l) return true;
   return false;
 }

@@ -115,10 +115,10 @@ TEST(FnCorpus, EveryFunctionRoundTripsTypeChecksAndCompiles) {
             << report;
   EXPECT_EQ(round_trip, int(all.size()));
   // What is left: 5 library functions multimat does not implement (HSVtoRGB, RGBtoHSV, clamp,
-  // rotate_vec2, temperature_to_rgb: 14 functions), `#name` value connections and reads of
+  // temperature_to_rgb), `#name` value connections and reads of
   // parameters a graph never declares. Raise these bounds as support grows.
-  EXPECT_GE(typed, 626);
-  EXPECT_GE(compiled, 571);
+  EXPECT_GE(typed, 635);
+  EXPECT_GE(compiled, 580);
 }
 
 }  // namespace

@@ -261,6 +261,12 @@ TEST(FnEval, LibraryFunctions) {
   // Discrete: probability 0 always picks A (P <= u), probability 2 always B.
   EXPECT_EQ(evf("'Discrete_[A,B]'(1.0, 2.0, 0.0)"), 1.f);
   EXPECT_EQ(evf("'Discrete_[A,B]'(1.0, 2.0, 2.0)"), 2.f);
+  // A quarter turn about (0.5, 0.5): (1, 0.5) -> (0.5, 1).
+  Float2 rv = std::get<Float2>(ev("rotate_vec2([1.0, 0.5], 0.25, [0.5, 0.5])"));
+  EXPECT_NEAR(rv[0], 0.5f, 1e-6);
+  EXPECT_NEAR(rv[1], 1.f, 1e-6);
+  EXPECT_FLOAT_EQ(evf("'2Pi'()"), 2 * pi);
+  EXPECT_FLOAT_EQ(evf("'[-1_1]_to_[0_1]'(-0.5)"), 0.25f);
   // The same functions called as instances of the library package.
   EXPECT_FLOAT_EQ(evf("instance:float(x=0.25; 'pkg:///Functions/Math/oneminus?dependency=7')"),
                   0.75f);
@@ -485,7 +491,7 @@ TEST(FnEval, OpcodeTableIsFullyImplemented) {
     }
   }
   EXPECT_GT(checked, 40);
-  EXPECT_EQ(fn_ops().size(), 99u);  // the reference's 97 + 2Pi, [-1_1]_to_[0_1] (corpus)
+  EXPECT_EQ(fn_ops().size(), 100u);  // the reference's 97 + 2Pi, [-1_1]_to_[0_1], rotate_vec2
 }
 
 }  // namespace
