@@ -144,6 +144,7 @@ class Reader {
 
   std::string graph_;
   std::string node_;
+  int line_offset_ = 0;  // line of the current document in the whole text
 
   [[noreturn]] void fail(const YAML::Node& where, const std::string& field,
                          const std::string& msg) const {
@@ -876,17 +877,21 @@ class Reader {
 
   static bool is_header(const YAML::Node& doc) { return doc.IsMap() && doc["package"].IsDefined(); }
 
-  Package package(const std::vector<YAML::Node>& docs) {
+  template <class D>
+  Package package(const std::vector<D>& docs) {
     Package p;
     if (docs.empty()) fail(YAML::Node(), {}, "empty CompactSBS text");
     size_t first = 0;
-    if (is_header(docs[0])) {
-      header(docs[0], p);
+    line_offset_ = docs[0].first_line;
+    if (is_header(docs[0].node)) {
+      header(docs[0].node, p);
       first = 1;
     }
     for (size_t i = first; i < docs.size(); ++i) {
-      if (is_header(docs[i])) fail(docs[i], "package", "the package header must come first");
-      p.graphs.push_back(graph(docs[i]));
+      line_offset_ = docs[i].first_line;
+      if (is_header(docs[i].node))
+        fail(docs[i].node, "package", "the package header must come first");
+      p.graphs.push_back(graph(docs[i].node));
     }
     return p;
   }
@@ -898,17 +903,45 @@ class Reader {
   size_t work_limit_;
 };
 
-std::vector<YAML::Node> load(std::string_view text, const std::string& file) {
+struct Doc {
+  YAML::Node node;
+  int first_line;  // 0-based line of the document's first line in the text
+};
+
+// Splits the stream at "---" lines and parses each document with YAML::Load: yaml-cpp 0.7's
+// LoadAll can loop forever on some malformed input (found by fuzzing), Load parses once.
+std::vector<Doc> load(std::string_view text, const std::string& file) {
   check_limits(text, file);
-  try {
-    return YAML::LoadAll(std::string(text));
-  } catch (const YAML::Exception& e) {
-    Diagnostic d;
-    std::string line = std::to_string(e.mark.line + 1);
-    d.file = e.mark.line >= 0 ? (file.empty() ? "line " + line : file + ":" + line) : file;
-    d.message = "malformed YAML: " + e.msg;
-    throw UserError(std::move(d));
+  std::vector<Doc> docs;
+  size_t start = 0;
+  int line = 0, start_line = 0;
+  auto parse = [&](size_t end) {
+    std::string piece(text.substr(start, end - start));
+    try {
+      YAML::Node n = YAML::Load(piece);
+      if (!n.IsNull()) docs.push_back({n, start_line});
+    } catch (const YAML::Exception& e) {
+      Diagnostic d;
+      std::string l = std::to_string(e.mark.line + start_line + 1);
+      d.file = e.mark.line >= 0 ? (file.empty() ? "line " + l : file + ":" + l) : file;
+      d.message = "malformed YAML: " + e.msg;
+      throw UserError(std::move(d));
+    }
+  };
+  for (size_t i = 0; i <= text.size();) {
+    size_t eol = text.find('\n', i);
+    if (eol == std::string_view::npos) eol = text.size();
+    std::string_view l = text.substr(i, eol - i);
+    if (l == "---" || l.starts_with("--- ") || l == "---\r") {
+      parse(i);
+      start = i + 3;  // the rest of a "--- x" line belongs to the next document
+      start_line = line;
+    }
+    ++line;
+    i = eol + 1;
   }
+  parse(text.size());
+  return docs;
 }
 
 // yaml-cpp reports conversion problems as exceptions; none should escape, but if one does it
@@ -950,7 +983,8 @@ Node read_compact_node(std::string_view text, const Catalog& catalog) {
   return guarded({}, [&] {
     Reader r(catalog, {}, text.size());
     if (docs.size() != 1) r.fail(YAML::Node(), {}, "expected one node definition");
-    YAML::Node y = docs[0];
+    r.line_offset_ = docs[0].first_line;
+    YAML::Node y = docs[0].node;
     if (y.IsSequence()) {
       if (y.size() != 1)
         r.fail(y, {}, "expected one node definition, got a list of " + std::to_string(y.size()));
