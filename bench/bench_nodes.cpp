@@ -1,8 +1,9 @@
 // Per-node benchmarks: every implemented atomic node at 512² and 2048² on random inputs, against
-// a plain memory copy of the same bytes (the node's output size) done with the same thread pool.
+// a plain memory copy of the node's largest image (input or output), with the same thread pool.
 // Radius benchmarks show that blurs cost O(1) per pixel in their radius.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -77,7 +78,12 @@ void run_node(benchmark::State& state, const std::string& name,
     benchmark::DoNotOptimize(ctx.outputs.front()->data());
   }
   state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
-  state.counters["channels"] = channels.empty() ? 0 : channels.front();
+  // The baseline is a copy of the node's largest image (an input or an output): a node that
+  // reads four channels and writes one is compared with copying the four-channel image.
+  int widest = 0;
+  for (int c : channels) widest = std::max(widest, c);
+  for (const Image* in : inputs) widest = std::max(widest, in->channels());
+  state.counters["channels"] = widest;
 }
 
 // The baseline: copying the bytes of a `channels`-channel image of the benchmark size.

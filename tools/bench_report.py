@@ -56,9 +56,9 @@ def main(path):
 
     w("## Atomic nodes against a memory copy of their output bytes")
     w("")
-    w("`ratio` = node time / time of copying the same number of bytes (a float32 image of the node's "
-      "output size and channel count) with the same thread pool. Per-pixel nodes are required to stay "
-      "within 3x at 512².")
+    w("`ratio` = node time / time of copying the node's largest image (its widest input or output, "
+      "float32, same size) with the same thread pool; `channels` is that image's channel count. "
+      "Per-pixel nodes are required to stay within 3x at 512².")
     w("")
     w("| node | channels | 512² ms | ratio 512² | 2048² ms | ratio 2048² | per-pixel target |")
     w("|---|---|---|---|---|---|---|")

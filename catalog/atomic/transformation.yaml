@@ -17,7 +17,7 @@ inputs:
 outputs:
   - {name: output, type: variant}
 params:
-  - {name: matrix22, type: float4, default: [1, 0, 0, 1], min: -4, max: 4,
+  - {name: matrix22, type: float4, default: [1, 0, 0, 1], min: -16, max: 16,
      doc: "Inverse 2x2 matrix (m0 m1 m2 m3, column-major) from output to source UV"}
   - {name: offset, type: float2, default: [0, 0], min: -1, max: 1,
      doc: "Translation added to the source UV (the content moves by minus M^-1 offset)"}

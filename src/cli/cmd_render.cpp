@@ -172,7 +172,7 @@ Subcommand make_render() {
       "usage),\nothers by identifier. Files are written only when the whole graph evaluated; "
       "each is written\natomically. Bitmap paths in the graph resolve relative to its folder and "
       "may not leave it.";
-  c.example = "multimat render examples/rust.yaml --size 1024 --seed 3 -o out/";
+  c.example = "multimat render examples/brick_wall.yaml --size 1024 --seed 3 -o out/";
   c.run = run_render;
   return c;
 }

@@ -29,7 +29,7 @@ Subcommand make_validate() {
   c.summary = "check a CompactSBS graph and print every problem found";
   c.usage = "GRAPH [--graph NAME]";
   c.details = "Exit status 0 when there are no errors (warnings allowed), 1 otherwise.";
-  c.example = "multimat validate examples/rust.yaml";
+  c.example = "multimat validate examples/brick_wall.yaml";
   c.run = run_validate;
   return c;
 }
