@@ -1,22 +1,33 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang) and runs each for a bounded time.
+# Runs every libFuzzer target for a bounded time. The targets are built in the sanitizer build
+# (preset asan, shared with `scripts/test.sh --asan`), so CI compiles the library with clang once.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 30)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 scripts/install_deps.sh
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j"$(nproc)"
-found=0
-for bin in build/fuzz/fuzz/*_fuzz; do
-  [ -x "$bin" ] || continue
-  found=1
-  name=$(basename "$bin")
-  corpus_src="fuzz/corpus/${name%_fuzz}"
+cmake --preset asan >/dev/null
+targets=$(cd fuzz && ls *.cpp | sed 's/\.cpp$//; s/^/fuzz_/')
+cmake --build --preset asan -j"$(nproc)" --target $targets
+export ASAN_OPTIONS=detect_leaks=1
+status=0
+for t in $targets; do
+  bin=build/asan/fuzz/$t
+  stem=${t#fuzz_}
+  stem=${stem%_fuzz}
   work=$(mktemp -d)
-  [ -d "$corpus_src" ] && cp -r "$corpus_src"/. "$work"/
-  echo "fuzz: $name for ${seconds}s"
-  "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "$work" 2>&1 | tail -n 4
+  for dir in "fuzz/corpus/$stem" "fuzz/corpus/${stem%%_*}"; do
+    if [ -d "$dir" ]; then cp -r "$dir"/. "$work"/; break; fi
+  done
+  echo "fuzz: $t for ${seconds}s (seed corpus: $(ls "$work" | wc -l) files)"
+  if ! "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="build/asan/fuzz/${t}_" "$work" > "build/asan/fuzz/$t.log" 2>&1; then
+    echo "fuzz: $t found a problem; see build/asan/fuzz/$t.log and its artifact" >&2
+    tail -n 30 "build/asan/fuzz/$t.log" >&2
+    status=1
+  else
+    grep -E 'stat::number_of_executed_units|Done' "build/asan/fuzz/$t.log" | tail -n 2
+  fi
   rm -rf "$work"
 done
-[ "$found" = 1 ] || { echo "fuzz: no fuzz targets were built" >&2; exit 1; }
+exit $status
