@@ -12,6 +12,7 @@
 
 #include "compact/compact.h"
 #include "compact/compact_text.h"
+#include "fn/fn_canonical.h"
 #include "fn/fn_text.h"
 
 namespace mm {
@@ -357,7 +358,11 @@ class Reader {
   std::shared_ptr<const FunctionGraph> function(const YAML::Node& y, const std::string& text,
                                                 const std::string& field) {
     try {
-      return std::make_shared<const FunctionGraph>(parse_function(text));
+      // Hand-written text may bind a node used once or order operands otherwise; the IR keeps
+      // the canonical order (what the writer's text parses to).
+      FunctionGraph fg = parse_function(text);
+      canonicalize_function(fg);
+      return std::make_shared<const FunctionGraph>(std::move(fg));
     } catch (const UserError& e) {
       fail(y, field, "bad function expression: " + e.diagnostic().message);
     }
@@ -646,7 +651,13 @@ class Reader {
     if (!get("type").IsDefined()) fail(y, "type", "node without a type");
     n.type = str(get("type"), "type");
     if (n.type.empty()) fail(get("type"), "type", "empty node type");
-    if (YAML::Node itf = get("interface"); itf.IsDefined()) {
+    if (YAML::Node itf = get("interface"); itf.IsDefined() && itf.IsScalar()) {
+      // `interface: catalog`: the catalog's type again after a custom interface of its name.
+      if (is_quoted(itf) || itf.Scalar() != "catalog")
+        fail(itf, "interface", "expected an interface map or 'catalog'");
+      if (!cat_.find(n.type)) fail(itf, "interface", "'" + n.type + "' is not a catalog node type");
+      if (g) g->custom.erase(n.type);
+    } else if (itf.IsDefined()) {
       n.custom_def = interface(itf, n.type);
       if (g) g->custom[n.type] = n.custom_def;
     } else if (g && g->custom.count(n.type)) {

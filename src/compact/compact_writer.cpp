@@ -120,7 +120,9 @@ std::string port_type_text(PortType t) {
 
 class Writer {
  public:
-  Writer(const Catalog& cat, std::string graph) : cat_(cat), graph_(std::move(graph)) {}
+  Writer(const Catalog& cat, std::string graph) : cat_(cat), graph_(std::move(graph)) {
+    for (const auto& c : cat_.common_params()) common_names_.insert(c.name);
+  }
 
   [[noreturn]] void fail(const std::string& node, const std::string& field,
                          const std::string& msg) const {
@@ -301,8 +303,10 @@ class Writer {
     return quote(c.node + "." + c.output);
   }
 
-  // One node as a flow map. `declare` says whether a custom interface is written.
-  std::string node_text(const Node& n, const Graph* g, bool declare) const {
+  // One node as a flow map. `declare` says whether a custom interface is written; `to_catalog`
+  // that a catalog node follows a custom interface of its type name (`interface: catalog`).
+  std::string node_text(const Node& n, const Graph* g, bool declare,
+                        bool to_catalog = false) const {
     if (!is_valid_node_id(n.id))
       fail(n.id, "id", "node ids must be non-empty, without '.', spaces or quotes");
     const NodeDef* def = node_def(n, cat_);
@@ -311,6 +315,7 @@ class Writer {
       fail(n.id, "interface", "custom interface name differs from the node type");
     std::vector<std::string> parts{"id: " + quote(n.id), "type: " + quote(n.type)};
     if (n.custom_def && declare) parts.push_back("interface: " + interface_text(*def, n.id));
+    if (!n.custom_def && to_catalog) parts.push_back("interface: catalog");
     for (const auto& [slot, c] : n.inputs)
       if (!def->find_input(slot))
         fail(n.id, "in." + slot, "node type '" + n.type + "' has no input '" + slot + "'");
@@ -323,7 +328,11 @@ class Writer {
     std::string usage, identifier;
     for (const auto& pd : def->params) {
       auto it = n.params.find(pd.name);
-      if (it == n.params.end() || is_default(it->second, pd, n.id)) continue;
+      // A custom node's own parameters are written even when equal to the interface's default:
+      // that default is a placeholder (the library graph's own is not known), so an explicit
+      // value is information. Common parameters have the catalog's defaults and are elided.
+      bool own = n.custom_def && !common_names_.count(pd.name);
+      if (it == n.params.end() || (!own && is_default(it->second, pd, n.id))) continue;
       std::string text = param_text(it->second, pd, n.id, "params." + pd.name);
       if (hoist && pd.name == "usage")
         usage = "usage: " + text;
@@ -454,20 +463,25 @@ class Writer {
     std::map<std::string, const NodeDef*> declared;
     for (int i : order) {
       const Node& n = g.nodes[i];
-      bool declare = false;
+      bool declare = false, to_catalog = false;
       if (n.custom_def) {
         auto it = declared.find(n.type);
         declare = it == declared.end() ||
                   interface_text(*it->second, n.id) != interface_text(*n.custom_def, n.id);
         declared[n.type] = n.custom_def.get();
+      } else {
+        // A catalog node after a custom interface of the same type name (a file's node with
+        // extra parameters) says so, or the reader would give it the declared interface.
+        to_catalog = declared.erase(n.type) > 0;
       }
-      out += "- " + node_text(n, &g, declare) + "\n";
+      out += "- " + node_text(n, &g, declare, to_catalog) + "\n";
     }
     return out;
   }
 
  private:
   const Catalog& cat_;
+  std::set<std::string> common_names_;
   std::string graph_;
 };
 

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/diagnostic.h"
+#include "fn/fn_canonical.h"
 #include "fn/fn_ops.h"
 
 // Text form (see docs/function_graphs.md):
@@ -22,8 +23,7 @@ namespace mm {
 
 namespace {
 
-constexpr int kMaxInlineHeight = 48;  // formatter: deeper inline chains get a binding
-constexpr int kMaxNesting = 200;      // parser: bracket nesting limit (stack safety)
+constexpr int kMaxNesting = 200;  // parser: bracket nesting limit (stack safety)
 
 bool is_ident_start(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
@@ -190,33 +190,14 @@ class Formatter {
   explicit Formatter(const FunctionGraph& g) : g_(g), n_(int(g.nodes.size())) {}
 
   std::string run() {
-    if (g_.root < -1 || g_.root >= n_)
-      fail("function root " + std::to_string(g_.root) + " is not a node index");
-    std::vector<int> refs(n_, 0);
-    for (int i = 0; i < n_; ++i)
-      for (const auto& [slot, src] : g_.nodes[i].inputs) {
-        if (src < 0 || src >= n_)
-          fail("node " + std::to_string(i) + " (" + g_.nodes[i].op + "): input '" + slot +
-               "' refers to missing node " + std::to_string(src));
-        ++refs[src];
-      }
-    if (g_.root >= 0) ++refs[g_.root];
-    std::vector<int> order = post_order();
-    // Which nodes get a binding: shared, unreferenced, or too deep to inline.
-    bound_.assign(n_, false);
-    std::vector<int> height(n_, 0);
-    for (int i : order) {
-      int h = 1;
-      for (const auto& [slot, src] : g_.nodes[i].inputs)
-        if (!bound_[src]) h = std::max(h, height[src] + 1);
-      bound_[i] = refs[i] != 1 || h > kMaxInlineHeight;
-      height[i] = bound_[i] ? 0 : h;
-    }
-    if (g_.root >= 0 && refs[g_.root] == 1) bound_[g_.root] = false;
+    // The layout is shared with canonicalize_function: parsing this text gives the canonical
+    // node order.
+    FnTextLayout layout = fn_text_layout(g_);
+    bound_ = std::move(layout.bound);
     names_.assign(n_, {});
     std::string out;
     int next = 1;
-    for (int i : order) {
+    for (int i : layout.order) {
       if (!bound_[i]) continue;
       names_[i] = "v" + std::to_string(next++);
       out += names_[i];
@@ -232,69 +213,6 @@ class Formatter {
   }
 
  private:
-  // Depth-first finishing order over all nodes (children in print order), started from each
-  // node in index order; rejects cycles.
-  std::vector<int> post_order() {
-    std::vector<int> order;
-    std::vector<uint8_t> state(n_, 0);  // 0 new, 1 on stack, 2 done
-    std::vector<std::pair<int, size_t>> stack;
-    std::vector<std::vector<int>> kids(n_);
-    for (int i = 0; i < n_; ++i) kids[i] = children_in_print_order(g_.nodes[i]);
-    for (int s = 0; s < n_; ++s) {
-      if (state[s]) continue;
-      stack.push_back({s, 0});
-      state[s] = 1;
-      while (!stack.empty()) {
-        auto& [node, k] = stack.back();
-        if (k < kids[node].size()) {
-          int c = kids[node][k++];
-          if (state[c] == 1)
-            fail("function graph has a cycle through node " + std::to_string(c) + " (" +
-                 g_.nodes[c].op + ")");
-          if (state[c] == 0) {
-            state[c] = 1;
-            stack.push_back({c, 0});
-          }
-        } else {
-          state[node] = 2;
-          order.push_back(node);
-          stack.pop_back();
-        }
-      }
-    }
-    return order;
-  }
-
-  // Slots printed positionally: the longest prefix of the canonical slot list that is present.
-  static size_t positional_count(const FnNode& n) {
-    const FnOpInfo* info = find_fn_op(n.op);
-    if (!info || n.op == "instance") return 0;
-    size_t k = 0;
-    while (k < info->slots.size() && n.inputs.count(std::string(info->slots[k]))) ++k;
-    return k;
-  }
-
-  static std::vector<std::pair<std::string, int>> inputs_in_print_order(const FnNode& n) {
-    std::vector<std::pair<std::string, int>> r;
-    size_t k = positional_count(n);
-    const FnOpInfo* info = find_fn_op(n.op);
-    std::set<std::string> done;
-    for (size_t i = 0; i < k; ++i) {
-      std::string s(info->slots[i]);
-      r.push_back({s, n.inputs.at(s)});
-      done.insert(s);
-    }
-    for (const auto& [slot, src] : n.inputs)
-      if (!done.count(slot)) r.push_back({slot, src});
-    return r;
-  }
-
-  static std::vector<int> children_in_print_order(const FnNode& n) {
-    std::vector<int> r;
-    for (const auto& [slot, src] : inputs_in_print_order(n)) r.push_back(src);
-    return r;
-  }
-
   void ref_text(std::string& out, int i) {
     if (bound_[i])
       out += names_[i];
@@ -316,8 +234,8 @@ class Formatter {
       out += type_name(n.type);
     }
     out += '(';
-    size_t positional = positional_count(n);
-    auto ins = inputs_in_print_order(n);
+    size_t positional = fn_positional_count(n);
+    auto ins = fn_inputs_in_text_order(n);
     for (size_t k = 0; k < ins.size(); ++k) {
       if (k) out += ", ";
       if (k >= positional) {

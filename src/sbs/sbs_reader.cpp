@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/file_util.h"
+#include "fn/fn_canonical.h"
 
 namespace mm {
 
@@ -462,56 +463,19 @@ class Reader {
     } else if (!fg.nodes.empty()) {
       fail(node, field, "function graph without a root node");
     }
-    return operands_first(std::move(fg), node, field);
+    return canonical(std::move(fg), node, field);
   }
 
-  // Node order inside a function graph carries no meaning in Substance; the IR keeps a
-  // canonical one: operands before their users (stable post-order from the nodes in file
-  // order), so that every text form that writes expressions bottom-up round-trips exactly.
-  FunctionGraph operands_first(FunctionGraph fg, const std::string& node,
-                               const std::string& field) {
-    const int n = static_cast<int>(fg.nodes.size());
-    std::vector<int> state(n, 0), order;
-    order.reserve(n);
-    for (int start = 0; start < n; ++start) {
-      if (state[start]) continue;
-      std::vector<std::pair<int, std::vector<int>>> st;
-      auto deps = [&](int i) {
-        std::vector<int> d;
-        for (const auto& [slot, src] : fg.nodes[i].inputs) d.push_back(src);
-        std::reverse(d.begin(), d.end());
-        return d;
-      };
-      st.emplace_back(start, deps(start));
-      state[start] = 1;
-      while (!st.empty()) {
-        auto& [i, pending] = st.back();
-        if (pending.empty()) {
-          state[i] = 2;
-          order.push_back(i);
-          st.pop_back();
-          continue;
-        }
-        int j = pending.back();
-        pending.pop_back();
-        if (state[j] == 1) fail(node, field, "function graph has a cycle");
-        if (state[j] == 0) {
-          state[j] = 1;
-          st.emplace_back(j, deps(j));
-        }
-      }
+  // Node order inside a function graph carries no meaning in Substance; the IR keeps the
+  // canonical one (fn_canonical.h), so that every producer agrees and the CompactSBS text form
+  // round-trips exactly.
+  FunctionGraph canonical(FunctionGraph fg, const std::string& node, const std::string& field) {
+    try {
+      canonicalize_function(fg);
+    } catch (const UserError& e) {
+      fail(node, field, "function graph: " + e.diagnostic().message);
     }
-    std::vector<int> new_index(n);
-    for (int k = 0; k < n; ++k) new_index[order[k]] = k;
-    FunctionGraph out;
-    out.nodes.reserve(n);
-    for (int k = 0; k < n; ++k) {
-      FnNode f = std::move(fg.nodes[order[k]]);
-      for (auto& [slot, src] : f.inputs) src = new_index[src];
-      out.nodes.push_back(std::move(f));
-    }
-    out.root = fg.root >= 0 ? new_index[fg.root] : -1;
-    return out;
+    return fg;
   }
 
   // A <parameter>: name and Param (constant or dynamic). `def` may be null.
@@ -791,6 +755,7 @@ class Reader {
       node_els.push_back(cn);
       Node node = read_node(cn, where, image_inputs, value_inputs, outputs, bridged_inputs,
                             bridged_outputs);
+      drop_default_params(node);
       // Readable, deterministic ids: <type>_<k> in file order.
       std::string prefix_id;
       if (node.custom_def && node.custom_def->kind != NodeKind::Input) {
@@ -944,6 +909,26 @@ class Reader {
     return node;
   }
 
+  // A parameter equal to its default with the default inheritance carries no meaning: the IR
+  // leaves it out (its canonical form, which CompactSBS writes and reads back exactly). Custom
+  // nodes keep their own parameters: the file's interface is made of them and its defaults are
+  // placeholders, not the library graph's; their common parameters have the catalog's defaults.
+  void drop_default_params(Node& node) const {
+    const NodeDef* def = node_def(node, cat_);
+    if (!def) return;
+    for (auto it = node.params.begin(); it != node.params.end();) {
+      if (node.custom_def && !common_names_.count(it->first)) {
+        ++it;
+        continue;
+      }
+      const ParamDef* pd = def->find_param(it->first);
+      const Param& p = it->second;
+      bool is_default = pd && !p.function && !p.inherit && type_of(p.value) == pd->type &&
+                        p.value == pd->default_value;
+      it = is_default ? node.params.erase(it) : std::next(it);
+    }
+  }
+
   Node read_node(pugi::xml_node cn, const std::string& where,
                  const std::map<std::string, pugi::xml_node>& image_inputs,
                  const std::map<std::string, pugi::xml_node>& value_inputs,
@@ -1014,7 +999,12 @@ class Reader {
           pd.type = type_of(param.value);
           pd.default_value = zero_value(pd.type);
           pd.doc = "As found in the file";
-          extended->params.push_back(pd);
+          // Before the catalog's common parameters, which stay last (so CompactSBS writes the
+          // interface with the common ones implied, inheritance defaults included).
+          size_t n_common = cat_.common_params().size();
+          auto at = extended->params.size() >= n_common ? extended->params.end() - n_common
+                                                        : extended->params.end();
+          extended->params.insert(at, pd);
         }
         node.params[name] = std::move(param);
       }

@@ -307,7 +307,11 @@ TEST(CompactWriter, CustomNodesCarryTheirInterfaceOnce) {
   b.custom_def = custom_def();
   b.inputs["Pattern_Input"] = {"t1", "Mask"};
   b.params["Scale"] = P(Float2{2, 2});
-  b.params["X_Amount"] = P(int32_t{10});  // the interface's default: elided
+  // Equal to the interface's default, but a custom interface's defaults are placeholders (the
+  // library graph's own are unknown): an explicit value is kept.
+  b.params["X_Amount"] = P(int32_t{10});
+  // A common parameter equal to the catalog's default (default inheritance) is elided.
+  b.params["randomseed"] = P(int32_t{0});
   g.nodes = {a, b};
   std::string text = write_compact_graph(g, cat());
   EXPECT_EQ(text,
@@ -317,10 +321,10 @@ TEST(CompactWriter, CustomNodesCarryTheirInterfaceOnce) {
             "gray, Background: variant}, outputs: {Output: gray, Mask: gray}, params: {X_Amount: "
             "{type: int, default: 10}, Scale: float2, Pattern: {type: int, enum: [square, "
             "disc]}}}, params: {X_Amount: 4, Pattern: disc}}\n"
-            "- {id: t2, type: tile_generator, in: {Pattern_Input: t1.Mask}, params: {Scale: [2, "
-            "2]}}\n");
+            "- {id: t2, type: tile_generator, in: {Pattern_Input: t1.Mask}, params: {X_Amount: "
+            "10, Scale: [2, 2]}}\n");
   Graph expected = g;
-  expected.nodes[1].params.erase("X_Amount");
+  expected.nodes[1].params.erase("randomseed");
   Graph back = read_compact_graph(text, cat());
   EXPECT_EQ(back, expected);
   EXPECT_EQ(back.nodes[1].custom_def->params[0].default_value, Value(int32_t{10}));
@@ -341,6 +345,43 @@ TEST(CompactWriter, CustomNodesCarryTheirInterfaceOnce) {
   // On its own a custom node always carries its interface.
   EXPECT_EQ(read_compact_node(write_compact_node(expected.nodes[1], cat()), cat()),
             expected.nodes[1]);
+}
+
+// A catalog node after a custom interface of the same type name (a file's node with parameters
+// the catalog lacks) says `interface: catalog`, or it would read back with the custom interface.
+TEST(CompactWriter, CatalogNodeAfterCustomInterfaceOfItsName) {
+  Graph g;
+  g.name = "g";
+  Node a = make("b1", "blend");
+  NodeDef d = *cat().find("blend");
+  ParamDef extra;
+  extra.name = "extra";
+  extra.type = ValueType::Float;
+  extra.default_value = 0.f;
+  extra.doc = "As found in the file";
+  d.params.insert(d.params.begin(), extra);
+  a.custom_def = std::make_shared<const NodeDef>(d);
+  a.params["extra"] = P(0.5f);
+  Node b = make("b2", "blend");
+  b.inputs["source"] = {"b1", ""};
+  b.params["opacitymult"] = P(0.25f);
+  Node c = make("b3", "blend");
+  c.custom_def = a.custom_def;
+  c.inputs["source"] = {"b2", ""};
+  g.nodes = {a, b, c};
+  std::string text = write_compact_graph(g, cat());
+  EXPECT_NE(text.find("- {id: b2, type: blend, interface: catalog, in: {source: b1}"),
+            std::string::npos)
+      << text;
+  // The custom interface is declared again for the later custom node.
+  EXPECT_NE(text.find("- {id: b3, type: blend, interface: {"), std::string::npos) << text;
+  Graph back = read_compact_graph(text, cat());
+  EXPECT_EQ(back, g);
+  EXPECT_EQ(back.nodes[1].custom_def, nullptr);
+  // `interface: catalog` needs a catalog type.
+  EXPECT_THROW(
+      read_compact_graph("graph: g\nnodes:\n- {id: x1, type: nosuch, interface: catalog}\n", cat()),
+      UserError);
 }
 
 FunctionGraph fn(const char* text) {

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/diagnostic.h"
+#include "fn/fn_canonical.h"
 #include "fn/fn_ops.h"
 #include "fn/fn_text.h"
 
@@ -184,6 +185,33 @@ TEST(FnText, RandomGraphsRoundTrip) {
   }
 }
 
+// The canonical order is the text's: canonicalising keeps the structure, gives the order that
+// parsing the text gives, does not change the text, and is idempotent.
+TEST(FnCanonical, RandomGraphsCanonicalOrderIsTheTextOrder) {
+  std::mt19937 rng(4321);
+  int reordered = 0;
+  for (int it = 0; it < 3000; ++it) {
+    FunctionGraph g = random_graph(rng);
+    std::string text = format_function(g);
+    SCOPED_TRACE(text);
+    FunctionGraph c = g;
+    canonicalize_function(c);
+    std::string why;
+    ASSERT_TRUE(isomorphic(g, c, &why)) << why;
+    EXPECT_TRUE(is_canonical_function(c));
+    EXPECT_EQ(format_function(c), text);
+    EXPECT_EQ(parse_function(text), c);
+    FunctionGraph again = c;
+    canonicalize_function(again);
+    EXPECT_EQ(again, c);
+    if (!(c == g)) {
+      ++reordered;
+      EXPECT_FALSE(is_canonical_function(g));
+    }
+  }
+  EXPECT_GT(reordered, 1000);  // the random graphs do exercise the renumbering
+}
+
 FnNode leaf(std::string op, ValueType t, std::string key, Value v) {
   FnNode n;
   n.op = std::move(op);
@@ -213,6 +241,48 @@ TEST(FnText, ReadableForms) {
   g.root = 3;
   EXPECT_EQ(format_function(g), "v1 = mul(get_float1('contrast'), 0.5); add(v1, v1)");
   EXPECT_EQ(parse_function("v1 = mul(get_float1('contrast'), 0.5); add(v1, v1)"), g);
+}
+
+// Hand-worked order: bindings first (shared and unused nodes, in depth-first finishing order from
+// node 0), each
+// expression's operands in text order (positional slots, then named slots by name) before it.
+TEST(FnCanonical, HandWorkedOrder) {
+  FunctionGraph g;
+  FnNode add;
+  add.op = "add";
+  add.type = ValueType::Float;
+  add.inputs = {{"a", 3}, {"b", 1}};
+  g.nodes.push_back(add);                                                                   // 0
+  g.nodes.push_back(leaf("const_float1", ValueType::Float, "const_float1", 2.f));           // 1
+  g.nodes.push_back(leaf("get_float1", ValueType::Float, "get_float1", std::string("u")));  // 2
+  FnNode mul;
+  mul.op = "mul";
+  mul.type = ValueType::Float;
+  mul.inputs = {{"a", 4}, {"b", 4}};
+  g.nodes.push_back(mul);                                                                   // 3
+  g.nodes.push_back(leaf("get_float1", ValueType::Float, "get_float1", std::string("x")));  // 4
+  g.root = 0;
+  ASSERT_EQ(format_function(g),
+            "v1 = get_float1('x'); v2 = get_float1('u'); add(mul(v1, v1), 2.0)");
+  EXPECT_FALSE(is_canonical_function(g));
+  FunctionGraph c = g;
+  canonicalize_function(c);
+  // Old index per new position: x (4), u (2), mul (3), 2.0 (1), add (0).
+  ASSERT_EQ(c.nodes.size(), 5u);
+  EXPECT_EQ(c.nodes[0], g.nodes[4]);
+  EXPECT_EQ(c.nodes[1], g.nodes[2]);
+  EXPECT_EQ(c.nodes[2].op, "mul");
+  EXPECT_EQ(c.nodes[2].inputs, (std::map<std::string, int>{{"a", 0}, {"b", 0}}));
+  EXPECT_EQ(c.nodes[3], g.nodes[1]);
+  EXPECT_EQ(c.nodes[4].op, "add");
+  EXPECT_EQ(c.nodes[4].inputs, (std::map<std::string, int>{{"a", 2}, {"b", 3}}));
+  EXPECT_EQ(c.root, 4);
+  EXPECT_TRUE(is_canonical_function(c));
+
+  // A cycle is a UserError, as in the formatter.
+  FunctionGraph cyc = g;
+  cyc.nodes[3].inputs["a"] = 0;
+  EXPECT_THROW(canonicalize_function(cyc), UserError);
 }
 
 TEST(FnText, TypesSlotsAndData) {

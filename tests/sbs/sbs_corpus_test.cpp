@@ -139,6 +139,7 @@ namespace {
 struct SourceCounts {
   std::string name;
   int nodes = 0, connections = 0, params = 0, functions = 0;
+  std::vector<std::set<std::string>> node_params;  // per compNode, in file order
 };
 
 std::vector<SourceCounts> count_source(const std::string& xml) {
@@ -161,6 +162,8 @@ std::vector<SourceCounts> count_source(const std::string& xml) {
       for (auto p : impl.child("paramsArrays").children("paramsArray"))
         kept[p.child("name").attribute("v").value()] = p;
       c.params += static_cast<int>(kept.size());
+      auto& names = c.node_params.emplace_back();
+      for (auto& [name, p] : kept) names.insert(name);
       for (auto& [name, p] : kept)
         c.functions += static_cast<int>(p.select_nodes(".//dynamicValue").size());
       // FX-map data elements (possibly shared by several FX-map nodes).
@@ -252,11 +255,24 @@ TEST(SbsCorpus, NothingIsLostAndRoundTripIsIdentity) {
     auto src = count_source(xml);
     ASSERT_EQ(src.size(), p.graphs.size());
     for (size_t i = 0; i < src.size(); ++i) {
-      auto ir = count_ir(p.graphs[i]);
-      SCOPED_TRACE(p.graphs[i].name);
+      const Graph& g = p.graphs[i];
+      auto ir = count_ir(g);
+      SCOPED_TRACE(g.name);
       EXPECT_EQ(ir.nodes, src[i].nodes);
       EXPECT_EQ(ir.connections, src[i].connections);
-      EXPECT_EQ(ir.params, src[i].params);
+      // The reader leaves out parameters equal to their default (with the default inheritance):
+      // each source parameter is either kept or one the node's definition has (so it is implied).
+      int implied = 0;
+      ASSERT_EQ(src[i].node_params.size(), g.nodes.size());
+      for (size_t k = 0; k < g.nodes.size(); ++k) {
+        const NodeDef* def = node_def(g.nodes[k], Catalog::builtin());
+        for (const auto& name : src[i].node_params[k])
+          if (!g.nodes[k].params.count(name)) {
+            EXPECT_TRUE(def && def->find_param(name)) << g.nodes[k].id << ": " << name << " lost";
+            ++implied;
+          }
+      }
+      EXPECT_EQ(ir.params + implied, src[i].params);
       EXPECT_EQ(ir.functions, src[i].functions);
     }
     std::string written = write_sbs(p);
@@ -292,31 +308,20 @@ TEST(SbsCorpus, NothingIsLostAndRoundTripIsIdentity) {
   EXPECT_EQ(identical, graphs);
 }
 
-// CompactSBS writes nodes in topological order and elides parameters equal to their default:
-// compare with nodes sorted by id and such parameters dropped.
+// CompactSBS writes nodes in topological order (node order carries no meaning): compare with
+// nodes sorted by id. Nothing else is normalised: the reader already gives the canonical form
+// (parameters equal to their default with the default inheritance absent, function graphs in
+// canonical node order, no constant next to a dynamic value beyond the default).
 Graph by_id(Graph g) {
-  for (auto& n : g.nodes) {
-    const NodeDef* def = node_def(n, Catalog::builtin());
-    if (!def) continue;
-    for (auto it = n.params.begin(); it != n.params.end();) {
-      const ParamDef* pd = def->find_param(it->first);
-      bool is_default = pd && !it->second.function && it->second.value == pd->default_value &&
-                        (!it->second.inherit || *it->second.inherit == pd->default_inherit);
-      it = is_default ? n.params.erase(it) : std::next(it);
-    }
-  }
   std::sort(g.nodes.begin(), g.nodes.end(),
             [](const Node& a, const Node& b) { return a.id < b.id; });
   return g;
 }
 
 // sbs -> IR -> CompactSBS -> IR is the identity on every corpus graph (up to node order).
-// Known limitation of the CompactSBS function-graph text (owned by src/compact, src/fn): it
-// re-orders the nodes of a function graph, so graphs holding function graphs can differ in node
-// order only. Every other difference fails this test; the known ones are listed in its output.
 TEST(SbsCorpus, CompactRoundTripIsIdentity) {
   int graphs = 0, identical = 0;
-  std::vector<std::string> failures, known, known_read_errors;
+  std::vector<std::string> failures;
   for (const auto& f : corpus_files()) {
     Package p = read_sbs_file(f, corpus_options());
     for (const auto& g : p.graphs) {
@@ -325,42 +330,21 @@ TEST(SbsCorpus, CompactRoundTripIsIdentity) {
         Graph back =
             by_id(read_compact_graph(write_compact_graph(g), Catalog::builtin(), f.string()));
         Graph src = by_id(g);
-        if (back == src) {
+        if (back == src)
           ++identical;
-          continue;
-        }
-        std::string why = explain_diff(src, back);
-        std::string msg = f.filename().string() + ": " + g.name + ": " + why;
-        bool fn_order = why.find("function yes vs yes") != std::string::npos ||
-                        (why.find("custom_def or fxmap") != std::string::npos &&
-                         src.find(why.substr(5, why.find('/') - 5)) &&
-                         src.find(why.substr(5, why.find('/') - 5))->fxmap);
-        // Known CompactSBS bug: a parameter equal to its default is elided even when its
-        // inheritance is not the default (tiling = both, relativeTo absolute), losing it.
-        bool inherit_lost = g.name == "Wallpaper_Groups/15_p3m1" &&
-                            why.find("param tiling missing") != std::string::npos;
-        if (inherit_lost)
-          known_read_errors.push_back(g.name);
         else
-          (fn_order ? known : failures).push_back(msg);
+          failures.push_back(f.filename().string() + ": " + g.name + ": " +
+                             explain_diff(src, back));
       } catch (const UserError& e) {
-        // Known CompactSBS bug: a dynamic `matrix22` on transformation nodes is written in a
-        // form its reader refuses. Listed exactly; a fix makes this test ask for the list update.
-        static const std::set<std::string> kCompactReadBugs = {"rotation/Rotation_Pivot",
-                                                               "GBT_Angle_Slices_Mask"};
-        if (kCompactReadBugs.count(g.name) && e.diagnostic().field == "params.matrix22")
-          known_read_errors.push_back(g.name);
-        else
-          failures.push_back(e.diagnostic().to_string());
+        failures.push_back(f.filename().string() + ": " + g.name + ": " +
+                           e.diagnostic().to_string());
       }
     }
   }
-  EXPECT_EQ(known_read_errors.size(), 3u);
   std::string list;
   for (const auto& s : failures) list += s + "\n";
-  EXPECT_TRUE(failures.empty()) << list;
-  EXPECT_EQ(identical + static_cast<int>(known.size() + failures.size() + known_read_errors.size()),
-            graphs);
-  std::cout << "CompactSBS round trip: " << identical << " / " << graphs
-            << " identical; function-graph node order differs in " << known.size() << "\n";
+  EXPECT_TRUE(failures.empty()) << failures.size() << " graphs differ:\n" << list;
+  EXPECT_EQ(graphs, 233);
+  EXPECT_EQ(identical, graphs);
+  std::cout << "CompactSBS round trip: " << identical << " / " << graphs << " identical\n";
 }
