@@ -1,8 +1,11 @@
 #include "sbs/sbs_info.h"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 
+#include "compact/compact.h"
+#include "core/file_util.h"
 #include "sbs/sbs_reader.h"
 #include "sbs/sbs_writer.h"
 
@@ -32,6 +35,37 @@ int count_functions(const Graph& g) {
   return n;
 }
 
+// CompactSBS writes nodes in topological order; node order carries no meaning.
+Graph nodes_by_id(Graph g) {
+  std::sort(g.nodes.begin(), g.nodes.end(),
+            [](const Node& a, const Node& b) { return a.id < b.id; });
+  return g;
+}
+
+void compact_round_trip(const Graph& g, const std::string& file, SbsGraphInfo& gi) {
+  try {
+    std::string text = write_compact_graph(g);
+    gi.compact_bytes = text.size();
+    gi.compact_tokens = simple_token_count(text);
+    Graph back = nodes_by_id(read_compact_graph(text, Catalog::builtin(), file + " (CompactSBS)"));
+    Graph src = nodes_by_id(g);
+    if (back == src)
+      gi.compact_round_trip = true;
+    else
+      gi.compact_error = graph_diff(src, back);
+  } catch (const UserError& e) {
+    gi.compact_error = e.diagnostic().to_string();
+  }
+}
+
+std::string percent(double x) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(1);
+  os << 100.0 * x << "%";
+  return os.str();
+}
+
 std::string one_line(std::string s) {
   for (auto& c : s)
     if (c == '\n' || c == '|') c = ' ';
@@ -39,6 +73,22 @@ std::string one_line(std::string s) {
 }
 
 }  // namespace
+
+size_t simple_token_count(std::string_view text) {
+  size_t n = 0;
+  bool in_word = false;
+  for (unsigned char c : text) {
+    bool word = std::isalnum(c) || c == '_' || c >= 0x80;
+    if (word) {
+      n += !in_word;
+      in_word = true;
+      continue;
+    }
+    in_word = false;
+    n += !std::isspace(c);
+  }
+  return n;
+}
 
 SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& display_name) {
   SbsFileInfo info;
@@ -66,6 +116,13 @@ SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& 
     }
   }
   info.format_version = pkg.format_version;
+  try {
+    std::string xml = read_file(file);
+    info.sbs_bytes = xml.size();
+    info.sbs_tokens = simple_token_count(xml);
+  } catch (const UserError&) {
+    // Read a moment ago; sizes stay 0 if the file vanished since.
+  }
   for (const auto& d : pkg.dependencies) info.dependencies.push_back(d.path);
   info.functions = static_cast<int>(pkg.functions.size());
   info.resources = static_cast<int>(pkg.resources.size());
@@ -104,6 +161,7 @@ SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& 
     } else {
       gi.round_trip_error = graph_diff(g, back.graphs[i]);
     }
+    compact_round_trip(g, info.file, gi);
     info.graphs.push_back(std::move(gi));
   }
   return info;
@@ -127,7 +185,12 @@ std::string format_sbs_info(const SbsFileInfo& info) {
       first = false;
     }
     os << "), " << g.functions << " function graphs, " << g.fxmaps << " FX-maps, round trip "
-       << (g.round_trip ? "ok" : "FAILED: " + g.round_trip_error) << "\n";
+       << (g.round_trip ? "ok" : "FAILED: " + g.round_trip_error) << ", CompactSBS round trip "
+       << (g.compact_round_trip ? "ok" : "FAILED: " + g.compact_error);
+    if (g.compact_bytes)
+      os << " (" << g.compact_bytes << " bytes, " << g.compact_tokens << " tokens; the .sbs "
+         << info.sbs_bytes << " bytes, " << info.sbs_tokens << " tokens)";
+    os << "\n";
     if (!g.unknown.empty()) {
       os << "    not in the catalog:";
       for (const auto& [t, n] : g.unknown)
@@ -145,7 +208,11 @@ std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
     if (e.is_regular_file() && e.path().extension() == ".sbs") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   std::ostringstream os, rows;
-  int n_strict = 0, n_relaxed = 0, n_graphs = 0, n_rt = 0, n_nodes = 0;
+  int n_strict = 0, n_relaxed = 0, n_graphs = 0, n_rt = 0, n_nodes = 0, n_compact = 0;
+  // Per-graph means: sizes, and the reduction 1 - CompactSBS / .sbs of the graph's package.
+  double sum_sbs_bytes = 0, sum_sbs_tokens = 0, sum_c_bytes = 0, sum_c_tokens = 0;
+  double sum_red_bytes = 0, sum_red_tokens = 0;
+  int n_sized = 0;
   std::map<std::string, int> kinds, unknown;
   for (const auto& f : files) {
     std::string rel = fs::relative(f, dir).generic_string();
@@ -156,10 +223,20 @@ std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
                        : info.read_relaxed ? "refused by default: " + one_line(info.strict_error) +
                                                  " (read with outside paths allowed)"
                                            : "FAILED: " + one_line(info.strict_error);
-    rows << "| `" << rel << "` | " << info.format_version << " | " << read << " | | | | | |\n";
+    rows << "| `" << rel << "` | " << info.format_version << " | " << read << " | | | | | | |\n";
     for (const auto& g : info.graphs) {
       ++n_graphs;
       n_rt += g.round_trip;
+      n_compact += g.compact_round_trip;
+      if (g.compact_bytes && info.sbs_bytes && info.sbs_tokens) {
+        ++n_sized;
+        sum_sbs_bytes += double(info.sbs_bytes);
+        sum_sbs_tokens += double(info.sbs_tokens);
+        sum_c_bytes += double(g.compact_bytes);
+        sum_c_tokens += double(g.compact_tokens);
+        sum_red_bytes += 1.0 - double(g.compact_bytes) / double(info.sbs_bytes);
+        sum_red_tokens += 1.0 - double(g.compact_tokens) / double(info.sbs_tokens);
+      }
       n_nodes += g.nodes;
       std::string k, u;
       for (const auto& [kind, n] : g.by_kind) {
@@ -172,7 +249,8 @@ std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
       }
       rows << "| | | | " << one_line(g.name) << " | " << g.nodes << " | " << k << " | "
            << (u.empty() ? "—" : one_line(u)) << " | "
-           << (g.round_trip ? "ok" : "FAILED: " + one_line(g.round_trip_error)) << " |\n";
+           << (g.round_trip ? "ok" : "FAILED: " + one_line(g.round_trip_error)) << " | "
+           << (g.compact_round_trip ? "ok" : "FAILED: " + one_line(g.compact_error)) << " |\n";
     }
   }
   os << "# .sbs corpus coverage\n\n"
@@ -184,13 +262,27 @@ std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
      << " / " << files.size() << "\n"
      << "- graphs: " << n_graphs << ", nodes: " << n_nodes << "\n"
      << "- graphs identical after IR -> .sbs -> IR: " << n_rt << " / " << n_graphs << "\n"
-     << "- nodes by kind:";
+     << "- graphs identical after IR -> CompactSBS -> IR (node order aside): " << n_compact << " / "
+     << n_graphs << "\n";
+  if (n_sized) {
+    double k = 1.0 / n_sized;
+    os << "- CompactSBS size, mean over " << n_sized
+       << " graphs: " << static_cast<long long>(sum_c_bytes * k + 0.5) << " bytes and "
+       << static_cast<long long>(sum_c_tokens * k + 0.5) << " tokens, against "
+       << static_cast<long long>(sum_sbs_bytes * k + 0.5) << " bytes and "
+       << static_cast<long long>(sum_sbs_tokens * k + 0.5)
+       << " tokens for the .sbs XML of the graph's package; mean reduction "
+       << percent(sum_red_bytes * k) << " in bytes, " << percent(sum_red_tokens * k)
+       << " in tokens (tokens: runs of letters, digits and '_', and each punctuation "
+          "character)\n";
+  }
+  os << "- nodes by kind:";
   for (const auto& [k, n] : kinds) os << " " << n << " " << k << ";";
   os << "\n- distinct node types not in the catalog (kept as custom nodes): " << unknown.size()
      << "\n\n"
      << "| file | format | read | graph | nodes | nodes by kind | not in the catalog | round trip "
-        "|\n"
-     << "|---|---|---|---|---|---|---|---|\n"
+        "| CompactSBS round trip |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n"
      << rows.str();
   return os.str();
 }

@@ -1,10 +1,12 @@
 #pragma once
 // Summaries of .sbs packages: graphs, node counts by kind, dependencies, node types the catalog
-// does not know, and whether each graph survives the IR -> .sbs -> IR round trip. Used by
+// does not know, whether each graph survives the IR -> .sbs -> IR and IR -> CompactSBS -> IR
+// round trips, and how much smaller its CompactSBS text is than the package's XML. Used by
 // `multimat info` and to generate docs/sbs_corpus.md.
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "graph/graph.h"
@@ -20,6 +22,10 @@ struct SbsGraphInfo {
   int fxmaps = 0;
   bool round_trip = false;
   std::string round_trip_error;  // first difference or error when !round_trip
+  // IR -> CompactSBS -> IR (node order aside: CompactSBS writes nodes in topological order).
+  bool compact_round_trip = false;
+  std::string compact_error;  // first difference or error when !compact_round_trip
+  size_t compact_bytes = 0, compact_tokens = 0;  // of write_compact_graph (0 when it failed)
 };
 
 struct SbsFileInfo {
@@ -30,8 +36,13 @@ struct SbsFileInfo {
   bool read_relaxed = false;  // read when paths may leave the package folder
   std::vector<std::string> dependencies;
   int functions = 0, resources = 0;
+  size_t sbs_bytes = 0, sbs_tokens = 0;  // of the package's XML as read
   std::vector<SbsGraphInfo> graphs;
 };
+
+// Tokens of a simple tokenizer: each run of letters, digits, '_' and non-ASCII bytes is one
+// token, each other non-space character is one token, whitespace separates.
+size_t simple_token_count(std::string_view text);
 
 // Reads one file (strictly, then with paths allowed to leave the folder if that was the only
 // problem) and round-trips every graph. Never throws for bad input.

@@ -12,6 +12,7 @@
 
 #include "compact/compact.h"
 #include "core/file_util.h"
+#include "sbs/sbs_info.h"
 #include "sbs/sbs_reader.h"
 #include "sbs/sbs_writer.h"
 
@@ -347,4 +348,30 @@ TEST(SbsCorpus, CompactRoundTripIsIdentity) {
   EXPECT_EQ(graphs, 233);
   EXPECT_EQ(identical, graphs);
   std::cout << "CompactSBS round trip: " << identical << " / " << graphs << " identical\n";
+}
+
+// The simple tokenizer of the size statistics: word runs, one token per punctuation character.
+TEST(SbsInfo, SimpleTokensAndCompactStatistics) {
+  EXPECT_EQ(simple_token_count(""), 0u);
+  EXPECT_EQ(simple_token_count("  \n\t "), 0u);
+  // a_b : [ 1 , 2 . 5 ]
+  EXPECT_EQ(simple_token_count("a_b: [1, 2.5]"), 9u);
+  // < name v = " x " / >
+  EXPECT_EQ(simple_token_count("<name v=\"x\"/>"), 9u);
+  EXPECT_EQ(simple_token_count("caf\xc3\xa9 ok"), 2u);  // non-ASCII bytes belong to words
+
+  fs::path f = corpus_dir() / "RedpathN__SDTemplate" / "GameMaskPacker.sbs";
+  SbsFileInfo info = sbs_file_info(f);
+  ASSERT_TRUE(info.read_ok) << info.strict_error;
+  std::string xml = read_file(f);
+  EXPECT_EQ(info.sbs_bytes, xml.size());
+  EXPECT_EQ(info.sbs_tokens, simple_token_count(xml));
+  ASSERT_EQ(info.graphs.size(), 1u);
+  const auto& g = info.graphs[0];
+  EXPECT_TRUE(g.compact_round_trip) << g.compact_error;
+  Package p = read_sbs_file(f);
+  std::string text = write_compact_graph(p.graphs[0]);
+  EXPECT_EQ(g.compact_bytes, text.size());
+  EXPECT_EQ(g.compact_tokens, simple_token_count(text));
+  EXPECT_LT(g.compact_bytes * 10, info.sbs_bytes);
 }
