@@ -45,8 +45,9 @@ const std::vector<CliOption>& build_table() {
        [](CliOptions& o, const std::string& v) { o.graph = v; }},
       {{"-o", "--output"},
        "PATH",
-       "render: output directory (created if missing); diff: difference image written on failure",
-       {"render", "diff"},
+       "render, prep: output directory (created if missing); diff: difference image written on "
+       "failure",
+       {"render", "diff", "prep"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --output: empty path");
          o.output = v;

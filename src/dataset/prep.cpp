@@ -1,0 +1,660 @@
+#include "dataset/prep.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "compact/compact.h"
+#include "core/diagnostic.h"
+#include "core/file_util.h"
+#include "fn/fn_dynamic.h"
+#include "graph/validate.h"
+#include "sbs/sbs_reader.h"
+
+namespace mm {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Thrown inside prep_graph for a graph that must be dropped.
+struct Reject {
+  std::string category;
+  std::string reason;
+};
+
+[[noreturn]] void reject(std::string category, std::string reason) {
+  throw Reject{std::move(category), std::move(reason)};
+}
+
+std::string str_param(const Node& n, const char* name) {
+  auto it = n.params.find(name);
+  if (it == n.params.end()) return {};
+  if (auto s = std::get_if<std::string>(&it->second.value)) return *s;
+  return {};
+}
+
+// Keeps the nodes that feed `roots` (transitively), in their original order.
+void prune(Graph& g, const std::vector<std::string>& roots) {
+  std::set<std::string> keep;
+  std::vector<std::string> stack = roots;
+  while (!stack.empty()) {
+    std::string id = stack.back();
+    stack.pop_back();
+    if (!keep.insert(id).second) continue;
+    if (const Node* n = g.find(id))
+      for (const auto& [slot, c] : n->inputs) stack.push_back(c.node);
+  }
+  std::erase_if(g.nodes, [&](const Node& n) { return !keep.count(n.id); });
+}
+
+// A local sub-graph instance: a custom library node whose package is this one or a file path.
+bool is_local_instance(const Node& n) {
+  if (!n.custom_def || n.custom_def->kind != NodeKind::Library) return false;
+  const std::string& p = n.custom_def->sbs_package;
+  return p == "?himself" || p.find("://") == std::string::npos;
+}
+
+bool uses_function_instances(const FunctionGraph& fn) {
+  return std::any_of(fn.nodes.begin(), fn.nodes.end(),
+                     [](const FnNode& n) { return n.op == "instance"; });
+}
+
+template <class F>
+void for_each_function(const Node& n, F&& f) {
+  for (const auto& [name, p] : n.params)
+    if (p.function) f(*p.function);
+  if (n.fxmap)
+    for (const auto& fx : n.fxmap->nodes)
+      for (const auto& [name, fn] : fx.dynamic)
+        if (fn) f(*fn);
+}
+
+// Name read by a `get_*` node, or null.
+const std::string* get_name(const FnNode& n) {
+  if (n.op.rfind("get_", 0) != 0 || !n.inputs.empty()) return nullptr;
+  auto it = n.data.find(n.op);
+  if (it == n.data.end()) return nullptr;
+  return std::get_if<std::string>(&it->second);
+}
+
+// What an exposed sub-graph parameter is bound to.
+struct Binding {
+  Value value;
+  std::shared_ptr<const FunctionGraph> function;  // set: the instance's dynamic value
+};
+
+// Drops nodes the root does not reach (left behind by substitutions), keeping their order.
+void compact_function(FunctionGraph& fn) {
+  if (fn.root < 0 || fn.root >= int(fn.nodes.size())) return;
+  std::vector<bool> reach(fn.nodes.size(), false);
+  std::vector<int> stack{fn.root};
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    if (i < 0 || i >= int(fn.nodes.size()) || reach[i]) continue;
+    reach[i] = true;
+    for (const auto& [slot, src] : fn.nodes[i].inputs) stack.push_back(src);
+  }
+  std::vector<int> remap(fn.nodes.size(), -1);
+  FunctionGraph out;
+  for (size_t i = 0; i < fn.nodes.size(); ++i)
+    if (reach[i]) {
+      remap[i] = int(out.nodes.size());
+      out.nodes.push_back(fn.nodes[i]);
+    }
+  for (auto& n : out.nodes)
+    for (auto& [slot, src] : n.inputs) src = src >= 0 && src < int(remap.size()) ? remap[src] : -1;
+  out.root = remap[fn.root];
+  fn = std::move(out);
+}
+
+// Binds the sub-graph parameter reads of `fn`: constants become constant nodes, dynamic
+// instance values are spliced in. Throws Reject when a read cannot be bound exactly.
+FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string, Binding>& b,
+                            const std::string& where) {
+  std::set<std::string> set_names;
+  for (const FnNode& n : fn.nodes)
+    if (n.op == "set")
+      if (auto it = n.data.find("set"); it != n.data.end())
+        if (auto* s = std::get_if<std::string>(&it->second)) set_names.insert(*s);
+  FunctionGraph r = specialize_function(fn, [&](std::string_view name) -> std::optional<Value> {
+    auto it = b.find(std::string(name));
+    if (it == b.end() || it->second.function) return std::nullopt;
+    return it->second.value;
+  });
+  bool spliced = false;
+  // Only the original nodes: spliced ones read the parent's parameters (maybe of the same name).
+  const size_t original = r.nodes.size();
+  for (size_t k = 0; k < original; ++k) {
+    const std::string* name = get_name(r.nodes[k]);
+    if (!name || set_names.count(*name)) continue;
+    auto it = b.find(*name);
+    if (it == b.end()) continue;
+    if (!it->second.function)
+      reject("cannot bind", where + ": the value of parameter '" + *name +
+                                "' does not convert to the type read (" +
+                                std::string(type_name(r.nodes[k].type)) + ")");
+    const FunctionGraph& f = *it->second.function;
+    if (f.root < 0 || f.root >= int(f.nodes.size()) || f.nodes[f.root].type != r.nodes[k].type)
+      reject("cannot bind", where + ": the dynamic value of parameter '" + *name +
+                                "' has another type than the read");
+    for (const FnNode& n : f.nodes)
+      if (const std::string* inner = get_name(n); inner && !inner->empty() && (*inner)[0] == '$')
+        reject("cannot bind", where + ": the dynamic value of parameter '" + *name +
+                                  "' reads built-in " + *inner + " of the instance node");
+    int offset = int(r.nodes.size());
+    for (FnNode n : f.nodes) {
+      for (auto& [slot, src] : n.inputs) src += offset;
+      r.nodes.push_back(std::move(n));
+    }
+    int new_src = f.root + offset;
+    for (size_t j = 0; j < r.nodes.size(); ++j)
+      for (auto& [slot, src] : r.nodes[j].inputs)
+        if (src == int(k)) src = new_src;
+    if (r.root == int(k)) r.root = new_src;
+    spliced = true;
+  }
+  if (spliced) compact_function(r);
+  return r;
+}
+
+// Checks that the instance's effective base parameters are the defaults: then the inlined
+// nodes inherit from the parent graph exactly as they inherited from the instance.
+void check_instance_base_params(const Node& inst, const Graph& sub, const Catalog& cat,
+                                const std::string& where) {
+  for (const ParamDef& c : cat.common_params()) {
+    const Param* p = nullptr;
+    if (auto it = inst.params.find(c.name); it != inst.params.end())
+      p = &it->second;
+    else if (auto jt = sub.base_params.find(c.name); jt != sub.base_params.end())
+      p = &jt->second;
+    // Round-trip only, no effect on the image (see catalog/common.yaml).
+    if (!p || c.name == "quality" || c.name == "pixelsize") continue;
+    Inherit inh = p->inherit ? *p->inherit : c.default_inherit;
+    bool same_inherit = inh == c.default_inherit;
+    // A relative format/tiling/pixelratio ignores its stored value; a relative size or seed
+    // does not (it is an offset).
+    bool value_matters = inh == Inherit::Absolute || !c.inheritable || c.name == "outputsize" ||
+                         c.name == "randomseed";
+    if (p->function || !same_inherit || (value_matters && !(p->value == c.default_value)))
+      reject("cannot bind", where + ": base parameter '" + c.name +
+                                "' is not the default; the inlined nodes would not inherit it");
+  }
+}
+
+class Prep {
+ public:
+  Prep(const PrepLoader& loader, const PrepGraphOptions& opts, const PrepPackage& root)
+      : loader_(loader),
+        opts_(opts),
+        cat_(opts.catalog ? *opts.catalog : Catalog::builtin()),
+        root_(root) {}
+
+  bool needs_functions = false;
+
+  // Inlines every local instance of `g` (a graph of `ctx`), recursively.
+  void inline_all(const PrepPackage& ctx, Graph& g, int depth, std::vector<std::string>& stack) {
+    for (size_t i = 0; i < g.nodes.size();) {
+      if (!is_local_instance(g.nodes[i])) {
+        ++i;
+        continue;
+      }
+      Node inst = g.nodes[i];
+      const NodeDef& d = *inst.custom_def;
+      const PrepPackage* sub_ctx = &ctx;
+      if (d.sbs_package != "?himself") {
+        if (d.sbs_package.ends_with(".sbsar"))
+          reject("dependency not inlinable", "node " + inst.id + ": dependency '" + d.sbs_package +
+                                                 "' is a compiled .sbsar (no graph to inline)");
+        std::string err;
+        sub_ctx = loader_ ? loader_(ctx, d.sbs_package, err) : nullptr;
+        if (!sub_ctx)
+          reject("dependency not found",
+                 "node " + inst.id + ": " +
+                     (err.empty() ? "dependency '" + d.sbs_package + "' cannot be found" : err));
+      }
+      const Graph* sub = sub_ctx->package->find_graph(d.sbs_graph);
+      if (!sub)
+        reject("dependency not found", "node " + inst.id + ": graph '" + d.sbs_graph +
+                                           "' is not in '" + d.sbs_package + "'");
+      std::string key = sub_ctx->key + "/" + sub->name;
+      if (std::find(stack.begin(), stack.end(), key) != stack.end())
+        reject("recursive sub-graph", "node " + inst.id + ": graph '" + sub->name +
+                                          "' instances itself (directly or indirectly)");
+      if (depth >= opts_.max_inline_depth)
+        reject("sub-graphs too deep", "node " + inst.id + ": sub-graphs nested deeper than " +
+                                          std::to_string(opts_.max_inline_depth));
+      Graph copy = *sub;
+      stack.push_back(key);
+      inline_all(*sub_ctx, copy, depth + 1, stack);
+      stack.pop_back();
+      if (sub_ctx->package != root_.package)
+        for (const Node& n : copy.nodes)
+          for_each_function(n, [&](const FunctionGraph& f) {
+            if (uses_function_instances(f))
+              reject("cannot bind", "node " + inst.id + ": graph '" + sub->name +
+                                        "' calls functions of another package");
+          });
+      std::vector<Node> spliced = splice(g, inst, copy);
+      g.nodes.erase(g.nodes.begin() + i);
+      g.nodes.insert(g.nodes.begin() + i, spliced.begin(), spliced.end());
+      i += spliced.size();
+      // Bound early so a recursive explosion stops long before memory does.
+      if (int(g.nodes.size()) > 8 * opts_.max_nodes)
+        reject("too many nodes", "more than " + std::to_string(8 * opts_.max_nodes) +
+                                     " nodes while inlining sub-graphs");
+    }
+  }
+
+ private:
+  const PrepLoader& loader_;
+  const PrepGraphOptions& opts_;
+  const Catalog& cat_;
+  const PrepPackage& root_;
+
+  // The nodes replacing instance `inst` of `sub` in `g`; rewires g's references to `inst`.
+  std::vector<Node> splice(Graph& g, const Node& inst, const Graph& sub) {
+    std::string where = "node " + inst.id + " (graph '" + sub.name + "')";
+    check_instance_base_params(inst, sub, cat_, where);
+
+    // Exposed parameters: the instance's value, else the sub-graph's default.
+    std::map<std::string, Binding> bind;
+    for (const GraphParam& p : sub.params) {
+      Binding b;
+      b.value = p.default_value;
+      if (auto it = inst.params.find(p.id); it != inst.params.end()) {
+        b.value = it->second.value;
+        b.function = it->second.function;
+      }
+      bind[p.id] = std::move(b);
+    }
+
+    std::set<std::string> used;
+    for (const Node& n : g.nodes) used.insert(n.id);
+    std::map<std::string, std::string> new_id;
+    std::map<std::string, Connection> input_src;  // sub input node id -> parent source
+    std::map<std::string, const Node*> outputs;   // identifier -> sub output node
+    std::vector<Node> out;
+    for (const Node& n : sub.nodes) {
+      if (n.type == "output") {
+        outputs[str_param(n, "identifier")] = &n;
+        continue;
+      }
+      if (n.custom_def && n.custom_def->name == kValueInputType)
+        reject("cannot bind", where + ": value input node " + n.id +
+                                  " (a connectable parameter) cannot be inlined");
+      if (n.type == "input_color" || n.type == "input_grayscale") {
+        auto it = inst.inputs.find(str_param(n, "identifier"));
+        if (it != inst.inputs.end()) {
+          input_src[n.id] = it->second;
+          continue;
+        }
+      }
+      std::string id = inst.id + "__" + n.id;
+      for (int k = 2; used.count(id); ++k) id = inst.id + "__" + n.id + "_" + std::to_string(k);
+      used.insert(id);
+      new_id[n.id] = id;
+    }
+    auto map_conn = [&](const Connection& c) -> Connection {
+      if (auto it = input_src.find(c.node); it != input_src.end()) return it->second;
+      auto it = new_id.find(c.node);
+      if (it == new_id.end())
+        reject("cannot bind", where + ": connection to node " + c.node + " that cannot be mapped");
+      return {it->second, c.output};
+    };
+
+    for (const Node& n : sub.nodes) {
+      auto idit = new_id.find(n.id);
+      if (idit == new_id.end()) continue;
+      Node m = n;
+      m.id = idit->second;
+      m.gui_pos.reset();
+      if (n.type == "input_color" || n.type == "input_grayscale") {
+        // An unbound input outputs its default: a uniform color does the same.
+        bool color = n.type == "input_color";
+        Node u;
+        u.id = m.id;
+        u.type = "uniform";
+        u.params["colorswitch"].value = color;
+        Float4 c{0, 0, 0, 1};
+        if (auto it = n.params.find("default"); it != n.params.end()) {
+          if (auto* f4 = std::get_if<Float4>(&it->second.value)) c = *f4;
+          if (auto* f = std::get_if<float>(&it->second.value)) c = Float4{*f, *f, *f, 1};
+        }
+        u.params["outputcolor"].value = c;
+        out.push_back(std::move(u));
+        continue;
+      }
+      for (auto& [slot, c] : m.inputs) c = map_conn(c);
+      for (auto& [name, p] : m.params)
+        if (p.function)
+          p.function = std::make_shared<const FunctionGraph>(
+              bind_function(*p.function, bind, where + ", node " + n.id + ", " + name));
+      if (m.fxmap) {
+        auto fx = std::make_shared<FxMap>(*m.fxmap);
+        for (auto& fxn : fx->nodes)
+          for (auto& [name, fn] : fxn.dynamic)
+            if (fn)
+              fn = std::make_shared<const FunctionGraph>(
+                  bind_function(*fn, bind, where + ", node " + n.id + ", fx-map " + name));
+        m.fxmap = fx;
+      }
+      out.push_back(std::move(m));
+    }
+
+    // Sources of the sub-graph's outputs, for the parent's references to the instance.
+    auto output_source = [&](const std::string& name) -> Connection {
+      const Node* o = nullptr;
+      if (auto it = outputs.find(name); it != outputs.end()) o = it->second;
+      if (!o && name.empty() && inst.custom_def->outputs.size() == 1) {
+        if (auto it = outputs.find(inst.custom_def->outputs[0].name); it != outputs.end())
+          o = it->second;
+        else if (outputs.size() == 1)
+          o = outputs.begin()->second;
+      }
+      if (!o)
+        reject("cannot bind", where + ": output '" + name + "' is not an output of the sub-graph");
+      auto it = o->inputs.find("inputNodeOutput");
+      if (it == o->inputs.end())
+        reject("cannot bind", where + ": sub-graph output '" + name + "' is not connected");
+      return map_conn(it->second);
+    };
+    for (Node& n : g.nodes)
+      for (auto& [slot, c] : n.inputs)
+        if (c.node == inst.id) c = output_source(c.output);
+    return out;
+  }
+};
+
+void check_content(const Graph& g) {
+  for (const Node& n : g.nodes) {
+    std::string filter = n.custom_def ? n.custom_def->sbs_filter : std::string();
+    if (n.type == "bitmap" || filter == "bitmap")
+      reject("bitmap or SVG node", "bitmap node " + n.id);
+    if (filter == "svg") reject("bitmap or SVG node", "SVG node " + n.id);
+    if (filter == "text") reject("bitmap or SVG node", "text node " + n.id + " (font resource)");
+    for (const auto& [name, p] : n.params)
+      if (auto* s = std::get_if<std::string>(&p.value); s && s->rfind("pkg://", 0) == 0)
+        reject("bitmap or SVG node", "node " + n.id + " uses package resource " + *s);
+  }
+}
+
+}  // namespace
+
+std::string prep_sanitize(std::string_view s) {
+  std::string out;
+  for (char ch : s) {
+    unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c))
+      out += static_cast<char>(std::tolower(c));
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out.empty() ? "graph" : out;
+}
+
+PrepGraphResult prep_graph(const PrepPackage& pkg, const Graph& g, const PrepLoader& loader,
+                           const PrepGraphOptions& opts) {
+  const Catalog& cat = opts.catalog ? *opts.catalog : Catalog::builtin();
+  PrepGraphResult r;
+  r.nodes_before = int(g.nodes.size());
+  try {
+    Graph w = g;
+    // 1. PBR outputs only (the first of each usage), usages canonical.
+    std::set<std::string> seen;
+    std::vector<std::string> roots;
+    std::erase_if(w.nodes, [&](Node& n) {
+      if (n.type != "output") return false;
+      // An unconnected output produces nothing worth learning.
+      if (!n.inputs.count("inputNodeOutput")) return true;
+      std::string u = canonical_usage(str_param(n, "usage"));
+      if (!is_pbr_usage(u) || !seen.insert(u).second) return true;
+      n.params["usage"].value = u;
+      roots.push_back(n.id);
+      return false;
+    });
+    if (roots.empty()) reject("no PBR output", "no output with a PBR usage");
+    // 2. Prune, 3. inline local sub-graphs, then prune what the sub-graphs left unused.
+    prune(w, roots);
+    Prep prep(loader, opts, pkg);
+    std::vector<std::string> stack{pkg.key + "/" + g.name};
+    prep.inline_all(pkg, w, 0, stack);
+    prune(w, roots);
+    // 5. Rejections.
+    check_content(w);
+    if (int(w.nodes.size()) > opts.max_nodes)
+      reject("too many nodes", std::to_string(w.nodes.size()) + " nodes after inlining (limit " +
+                                   std::to_string(opts.max_nodes) + ")");
+    Diagnostics d = validate(w, cat);
+    for (const Diagnostic& e : d)
+      if (e.severity == Severity::Error) {
+        std::string where = e.node.empty() ? "" : "node " + e.node + ": ";
+        if (!e.field.empty()) where += e.field + ": ";
+        reject("validation error", where + e.message);
+      }
+    for (const Node& n : w.nodes)
+      for_each_function(n, [&](const FunctionGraph& f) {
+        if (uses_function_instances(f)) r.needs_functions = true;
+      });
+    for (const Node& n : w.nodes)
+      if (n.type == "output") r.outputs.push_back(str_param(n, "usage"));
+    r.nodes_after = int(w.nodes.size());
+    r.graph = std::move(w);
+    r.kept = true;
+  } catch (const Reject& e) {
+    r.kept = false;
+    r.category = e.category;
+    r.reason = e.reason;
+    r.outputs.clear();
+  } catch (const UserError& e) {
+    r.kept = false;
+    r.category = "invalid graph";
+    r.reason = e.what();
+  }
+  return r;
+}
+
+int PrepReport::kept() const {
+  return int(std::count_if(entries.begin(), entries.end(), [](auto& e) { return e.kept; }));
+}
+int PrepReport::dropped() const {
+  return int(entries.size()) - kept();
+}
+
+namespace {
+
+std::vector<fs::path> collect_inputs(const std::vector<fs::path>& inputs,
+                                     std::vector<fs::path>& roots) {
+  std::set<fs::path> files;
+  for (const auto& in : inputs) {
+    std::error_code ec;
+    if (fs::is_directory(in, ec)) {
+      roots.push_back(fs::absolute(in).lexically_normal());
+      for (auto it = fs::recursive_directory_iterator(in, ec); !ec && it != fs::end(it);
+           it.increment(ec))
+        if (it->is_regular_file(ec) && it->path().extension() == ".sbs")
+          files.insert(it->path().lexically_normal());
+      if (ec) throw UserError("", "", "cannot list folder '" + in.string() + "': " + ec.message());
+    } else if (fs::is_regular_file(in, ec)) {
+      roots.push_back(fs::absolute(in).parent_path().lexically_normal());
+      files.insert(in.lexically_normal());
+    } else {
+      throw UserError("", "", "input '" + in.string() + "' is neither a file nor a folder");
+    }
+  }
+  return {files.begin(), files.end()};
+}
+
+}  // namespace
+
+PrepReport run_prep(const PrepOptions& opts) {
+  PrepReport report;
+  std::vector<fs::path> roots;
+  std::vector<fs::path> files = collect_inputs(opts.inputs, roots);
+  std::error_code ec;
+  fs::create_directories(opts.out_dir, ec);
+  if (ec || !fs::is_directory(opts.out_dir))
+    throw UserError("", "", "cannot create output folder '" + opts.out_dir.string() + "'");
+
+  SbsReadOptions ro;
+  ro.catalog = opts.graph.catalog;
+  ro.search_paths = roots;
+  // Loaded packages by absolute path; null where reading failed (with the error kept).
+  std::map<fs::path, std::pair<std::unique_ptr<Package>, std::unique_ptr<PrepPackage>>> cache;
+  std::map<fs::path, std::string> errors;
+  auto load = [&](const fs::path& file, std::string& err) -> const PrepPackage* {
+    fs::path key = fs::absolute(file).lexically_normal();
+    if (auto it = cache.find(key); it != cache.end()) return it->second.second.get();
+    if (auto it = errors.find(key); it != errors.end()) {
+      err = it->second;
+      return nullptr;
+    }
+    try {
+      auto pkg = std::make_unique<Package>(read_sbs_file(key, ro));
+      auto pp = std::make_unique<PrepPackage>();
+      pp->package = pkg.get();
+      pp->dir = key.parent_path();
+      pp->key = key.string();
+      const PrepPackage* result = pp.get();
+      cache.emplace(key, std::make_pair(std::move(pkg), std::move(pp)));
+      return result;
+    } catch (const UserError& e) {
+      err = e.what();
+      errors[key] = err;
+      return nullptr;
+    }
+  };
+  PrepLoader loader = [&](const PrepPackage& from, const std::string& path,
+                          std::string& err) -> const PrepPackage* {
+    std::string p = path.rfind("file://", 0) == 0 ? path.substr(7) : path;
+    std::replace(p.begin(), p.end(), '\\', '/');
+    fs::path full = (from.dir / p).lexically_normal();
+    std::error_code e2;
+    if (!fs::is_regular_file(full, e2)) {
+      err = "dependency '" + path + "' cannot be found";
+      return nullptr;
+    }
+    std::string inner;
+    const PrepPackage* r = load(full, inner);
+    if (!r) err = "dependency '" + path + "' cannot be read: " + inner;
+    return r;
+  };
+
+  std::set<std::string> names;
+  for (const fs::path& file : files) {
+    ++report.files;
+    std::string err;
+    const PrepPackage* pp = load(file, err);
+    if (!pp) {
+      PrepEntry e;
+      e.file = file.string();
+      e.category = "unreadable file";
+      e.reason = err;
+      report.entries.push_back(std::move(e));
+      continue;
+    }
+    for (const Graph& g : pp->package->graphs) {
+      PrepGraphResult r = prep_graph(*pp, g, loader, opts.graph);
+      PrepEntry e;
+      e.file = file.string();
+      e.graph = g.name;
+      e.kept = r.kept;
+      e.category = r.category;
+      e.reason = r.reason;
+      e.nodes_before = r.nodes_before;
+      e.nodes_after = r.nodes_after;
+      e.outputs = r.outputs;
+      if (r.kept) {
+        std::string stem = prep_sanitize(file.stem().string()) + "__" + prep_sanitize(g.name);
+        std::string name = stem + ".yaml";
+        for (int k = 2; names.count(name); ++k) name = stem + "_" + std::to_string(k) + ".yaml";
+        names.insert(name);
+        e.output_file = name;
+        std::string text;
+        if (r.needs_functions) {
+          Package out;
+          out.identifier = pp->package->identifier;
+          out.dependencies = pp->package->dependencies;
+          out.functions = pp->package->functions;
+          out.graphs = {r.graph};
+          text = write_compact_package(out, ro.catalog ? *ro.catalog : Catalog::builtin());
+        } else {
+          text = write_compact_graph(r.graph, ro.catalog ? *ro.catalog : Catalog::builtin());
+        }
+        write_file_atomic(opts.out_dir / name, text);
+      }
+      report.entries.push_back(std::move(e));
+    }
+  }
+  write_file_atomic(opts.out_dir / "report.json", prep_report_json(report));
+  write_file_atomic(opts.out_dir / "report.md", prep_report_markdown(report));
+  return report;
+}
+
+std::string prep_report_json(const PrepReport& r) {
+  nlohmann::ordered_json j;
+  j["files"] = r.files;
+  j["graphs"] = r.entries.size();
+  j["kept"] = r.kept();
+  j["dropped"] = r.dropped();
+  auto& list = j["entries"] = nlohmann::ordered_json::array();
+  for (const PrepEntry& e : r.entries) {
+    nlohmann::ordered_json x;
+    x["file"] = e.file;
+    x["graph"] = e.graph;
+    x["kept"] = e.kept;
+    if (!e.kept) {
+      x["category"] = e.category;
+      x["reason"] = e.reason;
+    }
+    x["nodes_before"] = e.nodes_before;
+    x["nodes_after"] = e.nodes_after;
+    x["outputs"] = e.outputs;
+    if (e.kept) x["output_file"] = e.output_file;
+    list.push_back(std::move(x));
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string prep_report_markdown(const PrepReport& r) {
+  auto cell = [](std::string s) {
+    std::string out;
+    for (char c : s) {
+      if (c == '|')
+        out += "\\|";
+      else if (c == '\n')
+        out += ' ';
+      else
+        out += c;
+    }
+    return out;
+  };
+  std::string md = "# Dataset preprocessing report\n\n";
+  md += "Files: " + std::to_string(r.files) + ", graphs: " + std::to_string(r.entries.size()) +
+        ", kept: " + std::to_string(r.kept()) + ", dropped: " + std::to_string(r.dropped()) +
+        "\n\n";
+  std::map<std::string, int> by_reason;
+  for (const auto& e : r.entries)
+    if (!e.kept) ++by_reason[e.category];
+  if (!by_reason.empty()) {
+    md += "| Reason | Graphs |\n|---|---:|\n";
+    for (const auto& [k, v] : by_reason) md += "| " + cell(k) + " | " + std::to_string(v) + " |\n";
+    md += "\n";
+  }
+  md += "| File | Graph | Result | Nodes before | Nodes after | Outputs / reason |\n";
+  md += "|---|---|---|---:|---:|---|\n";
+  for (const auto& e : r.entries) {
+    std::string outs;
+    for (const auto& o : e.outputs) outs += (outs.empty() ? "" : ", ") + o;
+    md += "| " + cell(e.file) + " | " + cell(e.graph) + " | " + (e.kept ? "kept" : "dropped") +
+          " | " + std::to_string(e.nodes_before) + " | " +
+          (e.kept ? std::to_string(e.nodes_after) : std::string("")) + " | " +
+          cell(e.kept ? outs : e.category + ": " + e.reason) + " |\n";
+  }
+  return md;
+}
+
+}  // namespace mm

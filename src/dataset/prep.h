@@ -1,0 +1,85 @@
+#pragma once
+// Dataset preprocessing (`multimat prep`): turns Substance packages into self-contained
+// CompactSBS graphs for training. Per graph: keep the PBR outputs (usages canonicalized), prune
+// what does not feed them, inline sub-graphs of the same package and of local dependencies,
+// keep `sbs://` library instances as references, and reject (with a reason) what cannot be made
+// exact or usable.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "catalog/catalog.h"
+#include "graph/graph.h"
+
+namespace mm {
+
+// A package and where it lives (local dependencies resolve against `dir`).
+struct PrepPackage {
+  const Package* package = nullptr;
+  std::filesystem::path dir;
+  std::string key;  // identity for cycle detection (the file path)
+};
+
+// Loads a local dependency `path` (relative to `from.dir`); returns null with `error` set when
+// it cannot be found or read.
+using PrepLoader = std::function<const PrepPackage*(const PrepPackage& from,
+                                                    const std::string& path, std::string& error)>;
+
+struct PrepGraphOptions {
+  const Catalog* catalog = nullptr;  // null: Catalog::builtin()
+  int max_nodes = 128;               // more nodes after inlining: rejected
+  int max_inline_depth = 8;          // deeper sub-graph nesting: rejected
+};
+
+struct PrepGraphResult {
+  bool kept = false;
+  std::string category;  // short class of the reason, for counts ("no PBR output", ...)
+  std::string reason;    // why it was dropped, with details (empty when kept)
+  int nodes_before = 0;
+  int nodes_after = 0;
+  std::vector<std::string> outputs;  // canonical usages kept, in node order
+  Graph graph;                       // the prepared graph when kept
+  bool needs_functions = false;      // uses the package's <function> graphs
+};
+
+// Prepares graph `g` of `pkg`. `loader` may be null when only `?himself` instances occur.
+PrepGraphResult prep_graph(const PrepPackage& pkg, const Graph& g, const PrepLoader& loader,
+                           const PrepGraphOptions& opts = {});
+
+// Lower-case file-name-safe stem: [a-z0-9_] runs, others collapsed to '_'.
+std::string prep_sanitize(std::string_view s);
+
+struct PrepOptions {
+  std::vector<std::filesystem::path> inputs;  // .sbs files or folders (searched recursively)
+  std::filesystem::path out_dir;
+  PrepGraphOptions graph;
+};
+
+struct PrepEntry {
+  std::string file;   // the input file
+  std::string graph;  // empty when the file itself could not be read
+  bool kept = false;
+  std::string category;
+  std::string reason;
+  int nodes_before = 0, nodes_after = 0;
+  std::vector<std::string> outputs;
+  std::string output_file;  // name in out_dir when kept
+};
+
+struct PrepReport {
+  std::vector<PrepEntry> entries;
+  int files = 0;
+  int kept() const;
+  int dropped() const;
+};
+
+// Runs the whole preprocessing: writes the kept graphs, DIR/report.json and DIR/report.md.
+// Throws UserError for a missing input or an unwritable output folder.
+PrepReport run_prep(const PrepOptions& opts);
+
+// The report as JSON text and as Markdown.
+std::string prep_report_json(const PrepReport& r);
+std::string prep_report_markdown(const PrepReport& r);
+
+}  // namespace mm

@@ -1,0 +1,395 @@
+// Unit tests of dataset preprocessing on small hand-built packages.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "compact/compact.h"
+#include "core/file_util.h"
+#include "dataset/prep.h"
+#include "engine/engine.h"
+#include "fn/fn_text.h"
+#include "graph/validate.h"
+#include "sbs/sbs_writer.h"
+#include "support/run_cli.h"
+
+namespace mm {
+namespace {
+
+Node uniform(const std::string& id, Float4 c) {
+  Node n;
+  n.id = id;
+  n.type = "uniform";
+  n.params["outputcolor"].value = c;
+  return n;
+}
+
+Node output(const std::string& id, const std::string& usage, const std::string& src) {
+  Node n;
+  n.id = id;
+  n.type = "output";
+  n.params["identifier"].value = id;
+  n.params["usage"].value = usage;
+  if (!src.empty()) n.inputs["inputNodeOutput"] = {src, ""};
+  return n;
+}
+
+std::shared_ptr<const FunctionGraph> fn(const char* text) {
+  return std::make_shared<const FunctionGraph>(parse_function(text));
+}
+
+// Sub-graph "mix": blend(fg over bg) with opacity read from exposed parameter `k`.
+Graph mix_subgraph() {
+  Graph s;
+  s.name = "mix";
+  GraphParam k;
+  k.id = "k";
+  k.type = ValueType::Float;
+  k.default_value = 0.25f;
+  s.params.push_back(k);
+  Node fg, bg;
+  fg.id = "input_color_1";
+  fg.type = "input_color";
+  fg.params["identifier"].value = std::string("fg");
+  bg.id = "input_color_2";
+  bg.type = "input_color";
+  bg.params["identifier"].value = std::string("bg");
+  Node b;
+  b.id = "blend_1";
+  b.type = "blend";
+  b.inputs["source"] = {"input_color_1", ""};
+  b.inputs["destination"] = {"input_color_2", ""};
+  b.params["opacitymult"].value = 1.f;
+  b.params["opacitymult"].function = fn("get_float1('k')");
+  s.nodes = {fg, bg, b, output("out", "", "blend_1")};
+  return s;
+}
+
+// Instance node of graph "mix" of the same package.
+Node mix_instance(const std::string& id) {
+  auto d = std::make_shared<NodeDef>();
+  d->name = "?himself/mix";
+  d->kind = NodeKind::Library;
+  d->sbs_package = "?himself";
+  d->sbs_graph = "mix";
+  d->label = "mix";
+  d->category = "custom";
+  d->doc = "test";
+  for (const char* in : {"fg", "bg"}) {
+    PortDef p;
+    p.name = in;
+    d->inputs.push_back(p);
+  }
+  PortDef o;
+  o.name = "out";
+  o.type = PortType::Color;
+  d->outputs.push_back(o);
+  ParamDef k;
+  k.name = "k";
+  k.type = ValueType::Float;
+  k.default_value = 0.f;
+  k.doc = "test";
+  d->params.push_back(k);
+  for (const auto& c : Catalog::builtin().common_params()) d->params.push_back(c);
+  Node n;
+  n.id = id;
+  n.type = d->name;
+  n.custom_def = d;
+  n.inputs["fg"] = {"red", ""};
+  n.inputs["bg"] = {"blue", ""};
+  return n;
+}
+
+// Package: graph "main" = red/blue uniforms through an instance of "mix" into a baseColor output.
+Package mix_package(std::optional<Param> k) {
+  Package p;
+  p.identifier = "pkg";
+  p.dependencies.push_back({"?himself", "1"});
+  Graph m;
+  m.name = "main";
+  Node inst = mix_instance("mix_1");
+  if (k) inst.params["k"] = *k;
+  m.nodes = {uniform("red", {1, 0, 0, 1}), uniform("blue", {0, 0, 1, 1}), inst,
+             output("basecolor", "baseColor", "mix_1")};
+  p.graphs = {m, mix_subgraph()};
+  return p;
+}
+
+PrepGraphResult prep(const Package& p, const Graph& g, PrepLoader loader = {}) {
+  PrepPackage pp;
+  pp.package = &p;
+  pp.key = "pkg.sbs";
+  return prep_graph(pp, g, loader);
+}
+
+// Pixel (0, 0) of the graph's output node `id`.
+Float4 render_pixel(const Graph& g, const std::string& id) {
+  Engine e;
+  EvalOptions o;
+  o.size_log2 = Int2{4, 4};
+  EvalResult r = e.evaluate(g, o);
+  EXPECT_TRUE(r.ok()) << to_string(r.diagnostics);
+  ImagePtr img = r.image(g, id);
+  if (!img) return {-1, -1, -1, -1};
+  const float* px = img->at(0, 0);
+  return {rgba_channel(*img, px, 0), rgba_channel(*img, px, 1), rgba_channel(*img, px, 2),
+          rgba_channel(*img, px, 3)};
+}
+
+TEST(Prep, PrunesAndCanonicalizesUsages) {
+  Package p;
+  Graph g;
+  g.name = "g";
+  g.nodes = {uniform("a", {1, 0, 0, 1}),
+             uniform("b", {0, 1, 0, 1}),
+             uniform("unused", {0, 0, 0, 1}),
+             output("o1", "diffuse", "a"),
+             output("o2", "ambientOcclusion", "b"),
+             output("o3", "Metalness", "a"),
+             output("o4", "albedo", "b")};
+  p.graphs = {g};
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  EXPECT_EQ(r.nodes_before, 7);
+  EXPECT_EQ(r.nodes_after, 3);  // a, o1 and o3; o4 repeats baseColor and is dropped with b
+  std::vector<std::string> ids;
+  for (const auto& n : r.graph.nodes) ids.push_back(n.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"a", "o1", "o3"}));
+  EXPECT_EQ(r.outputs, (std::vector<std::string>{"baseColor", "metallic"}));
+  EXPECT_EQ(std::get<std::string>(r.graph.find("o3")->params.at("usage").value), "metallic");
+}
+
+TEST(Prep, InlinesHimselfSubgraphWithConstantParameter) {
+  Param k;
+  k.value = 0.75f;
+  Package p = mix_package(k);
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  std::vector<std::string> ids;
+  for (const auto& n : r.graph.nodes) ids.push_back(n.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"red", "blue", "mix_1__blend_1", "basecolor"}));
+  const Node* b = r.graph.find("mix_1__blend_1");
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->inputs.at("source"), (Connection{"red", ""}));
+  EXPECT_EQ(b->inputs.at("destination"), (Connection{"blue", ""}));
+  EXPECT_EQ(r.graph.find("basecolor")->inputs.at("inputNodeOutput"),
+            (Connection{"mix_1__blend_1", ""}));
+  const FunctionGraph& f = *b->params.at("opacitymult").function;
+  ASSERT_EQ(f.nodes.size(), 1u);
+  EXPECT_EQ(f.nodes[0].op, "const_float1");
+  // Copy blend: fg * k + bg * (1 - k).
+  Float4 px = render_pixel(r.graph, "basecolor");
+  EXPECT_NEAR(px[0], 0.75f, 1e-3f);
+  EXPECT_NEAR(px[1], 0.f, 1e-3f);
+  EXPECT_NEAR(px[2], 0.25f, 1e-3f);
+}
+
+TEST(Prep, UnsetParameterTakesSubgraphDefault) {
+  Package p = mix_package(std::nullopt);
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  Float4 px = render_pixel(r.graph, "basecolor");
+  EXPECT_NEAR(px[0], 0.25f, 1e-3f);
+  EXPECT_NEAR(px[2], 0.75f, 1e-3f);
+}
+
+TEST(Prep, DynamicInstanceValueIsSubstituted) {
+  Param k;
+  k.value = 0.f;
+  k.function = fn("mul(get_float1('amount'), 0.5)");
+  Package p = mix_package(k);
+  GraphParam amount;
+  amount.id = "amount";
+  amount.type = ValueType::Float;
+  amount.default_value = 0.8f;
+  p.graphs[0].params.push_back(amount);
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  const FunctionGraph& f = *r.graph.find("mix_1__blend_1")->params.at("opacitymult").function;
+  EXPECT_EQ(format_function(f), format_function(parse_function("mul(get_float1('amount'), 0.5)")));
+  Float4 px = render_pixel(r.graph, "basecolor");  // k = 0.8 * 0.5
+  EXPECT_NEAR(px[0], 0.4f, 1e-3f);
+  EXPECT_NEAR(px[2], 0.6f, 1e-3f);
+}
+
+TEST(Prep, DynamicValueReadingParentParameterOfSameName) {
+  // The instance passes the parent's own `k` down: spliced reads must stay reads of the parent.
+  Param k;
+  k.value = 0.f;
+  k.function = fn("get_float1('k')");
+  Package p = mix_package(k);
+  GraphParam pk;
+  pk.id = "k";
+  pk.type = ValueType::Float;
+  pk.default_value = 0.6f;
+  p.graphs[0].params.push_back(pk);
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  Float4 px = render_pixel(r.graph, "basecolor");
+  EXPECT_NEAR(px[0], 0.6f, 1e-3f);
+  EXPECT_NEAR(px[2], 0.4f, 1e-3f);
+}
+
+TEST(Prep, UnboundSubgraphInputBecomesItsDefault) {
+  Param k;
+  k.value = 1.f;
+  Package p = mix_package(k);
+  p.graphs[0].find("mix_1")->inputs.erase("fg");
+  p.graphs[1].find("input_color_1")->params["default"].value = Float4{0, 1, 0, 1};
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  EXPECT_EQ(r.graph.find("mix_1__input_color_1")->type, "uniform");
+  Float4 px = render_pixel(r.graph, "basecolor");
+  EXPECT_NEAR(px[1], 1.f, 1e-3f);
+  EXPECT_NEAR(px[2], 0.f, 1e-3f);
+}
+
+TEST(Prep, InstanceBaseParameterIsRejected) {
+  Param k;
+  k.value = 0.5f;
+  Package p = mix_package(k);
+  p.graphs[0].find("mix_1")->params["randomseed"].value = int32_t(7);
+  auto r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "cannot bind");
+  EXPECT_NE(r.reason.find("randomseed"), std::string::npos) << r.reason;
+}
+
+TEST(Prep, RejectsNoPbrOutput) {
+  Package p;
+  Graph g;
+  g.name = "g";
+  g.nodes = {uniform("a", {1, 0, 0, 1}), output("o", "mask", "a")};
+  p.graphs = {g};
+  auto r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "no PBR output");
+}
+
+TEST(Prep, RejectsBitmap) {
+  Package p;
+  Graph g;
+  g.name = "g";
+  Node b;
+  b.id = "bitmap_1";
+  b.type = "bitmap";
+  g.nodes = {b, output("o", "height", "bitmap_1")};
+  p.graphs = {g};
+  auto r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "bitmap or SVG node");
+  EXPECT_NE(r.reason.find("bitmap_1"), std::string::npos);
+}
+
+TEST(Prep, RejectsTooManyNodes) {
+  Package p;
+  Graph g;
+  g.name = "g";
+  g.nodes.push_back(uniform("u", {1, 1, 1, 1}));
+  std::string prev = "u";
+  for (int i = 0; i < 128; ++i) {
+    Node n;
+    n.id = "lv" + std::to_string(i);
+    n.type = "levels";
+    n.inputs["input1"] = {prev, ""};
+    g.nodes.push_back(n);
+    prev = n.id;
+  }
+  g.nodes.push_back(output("o", "roughness", prev));
+  p.graphs = {g};
+  auto r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "too many nodes");
+  EXPECT_NE(r.reason.find("130"), std::string::npos) << r.reason;
+}
+
+TEST(Prep, RejectsMissingDependency) {
+  Param k;
+  k.value = 0.5f;
+  Package p = mix_package(k);
+  auto d = std::make_shared<NodeDef>(*p.graphs[0].find("mix_1")->custom_def);
+  d->sbs_package = "libs/missing.sbs";
+  p.graphs[0].find("mix_1")->custom_def = d;
+  PrepLoader loader = [](const PrepPackage&, const std::string& path,
+                         std::string& err) -> const PrepPackage* {
+    err = "dependency '" + path + "' cannot be found";
+    return nullptr;
+  };
+  auto r = prep(p, p.graphs[0], loader);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "dependency not found");
+  EXPECT_NE(r.reason.find("libs/missing.sbs"), std::string::npos) << r.reason;
+}
+
+TEST(Prep, RejectsRecursiveSubgraph) {
+  Param k;
+  k.value = 0.5f;
+  Package p = mix_package(k);
+  // "mix" instances itself.
+  Node self = mix_instance("self_1");
+  self.inputs = {{"fg", {"input_color_1", ""}}, {"bg", {"input_color_2", ""}}};
+  p.graphs[1].nodes.insert(p.graphs[1].nodes.begin() + 2, self);
+  p.graphs[1].find("out")->inputs["inputNodeOutput"] = {"self_1", ""};
+  auto r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "recursive sub-graph");
+}
+
+TEST(Prep, RejectsValidationErrorWithFirstError) {
+  Package p;
+  Graph g;
+  g.name = "g";
+  Node lv;
+  lv.id = "lv";
+  lv.type = "levels";
+  lv.inputs["input1"] = {"u", ""};
+  lv.params["no_such_param"].value = 1.f;
+  g.nodes = {uniform("u", {1, 1, 1, 1}), lv, output("o", "height", "lv")};
+  p.graphs = {g};
+  auto r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "validation error");
+  EXPECT_NE(r.reason.find("no_such_param"), std::string::npos) << r.reason;
+}
+
+TEST(Prep, SanitizesNames) {
+  EXPECT_EQ(prep_sanitize("My Material (v2)"), "my_material_v2");
+  EXPECT_EQ(prep_sanitize("folder/Graph-1"), "folder_graph_1");
+  EXPECT_EQ(prep_sanitize("???"), "graph");
+}
+
+TEST(Prep, RunIsDeterministicWithUniqueNames) {
+  test::TempDir dir("mm_prep");
+  Package p;
+  Graph g;
+  g.name = "Mat";
+  g.nodes = {uniform("a", {1, 0, 0, 1}), output("o", "diffuse", "a")};
+  p.graphs = {g};
+  std::string sbs = write_sbs(p);
+  dir.write("in/My Mat.sbs", sbs);
+  dir.write("in/sub/my_mat.sbs", sbs);  // same sanitized stem: needs a unique name
+  Package none;
+  Graph g2 = g;
+  g2.nodes[1] = output("o", "mask", "a");
+  none.graphs = {g2};
+  dir.write("in/zz.sbs", write_sbs(none));
+  for (const char* out : {"out1", "out2"}) {
+    PrepOptions o;
+    o.inputs = {dir / "in"};
+    o.out_dir = dir / out;
+    PrepReport r = run_prep(o);
+    EXPECT_EQ(r.files, 3);
+    ASSERT_EQ(r.entries.size(), 3u);
+    EXPECT_EQ(r.kept(), 2);
+    EXPECT_EQ(r.entries[0].output_file, "my_mat__mat.yaml");
+    EXPECT_EQ(r.entries[1].output_file, "my_mat__mat_2.yaml");
+    EXPECT_EQ(r.entries[2].category, "no PBR output");
+    Graph back = read_compact_graph(read_file(dir / out / "my_mat__mat.yaml"));
+    EXPECT_FALSE(has_errors(validate(back, Catalog::builtin())));
+    EXPECT_EQ(std::get<std::string>(back.outputs()[0]->params.at("usage").value), "baseColor");
+  }
+  for (const char* f : {"my_mat__mat.yaml", "my_mat__mat_2.yaml", "report.md"})
+    EXPECT_EQ(read_file(dir / "out1" / f), read_file(dir / "out2" / f)) << f;
+}
+
+}  // namespace
+}  // namespace mm
