@@ -30,7 +30,8 @@ Subcommand make_prep() {
   c.details =
       "Each input is an .sbs file or a folder searched recursively. Per graph: keeps the outputs "
       "with a PBR usage (baseColor, normal, roughness, metallic, height; aliases such as diffuse "
-      "are renamed), prunes nodes that do not feed them, inlines sub-graphs of the same package "
+      "are renamed; unconnected outputs are dropped), prunes nodes that do not feed them, inlines "
+      "sub-graphs of the same package "
       "and of local .sbs dependencies (binding their exposed parameters), and keeps sbs:// "
       "library instances as references. Graphs with bitmap or SVG nodes, more than 128 nodes, "
       "no PBR output, a missing dependency or validation errors are dropped with their reason. "

@@ -254,6 +254,21 @@ TEST(Prep, InstanceBaseParameterIsRejected) {
   EXPECT_NE(r.reason.find("randomseed"), std::string::npos) << r.reason;
 }
 
+TEST(Prep, DropsUnconnectedOutputs) {
+  Package p;
+  Graph g;
+  g.name = "g";
+  g.nodes = {uniform("a", {1, 0, 0, 1}), output("o1", "normal", ""), output("o2", "height", "a")};
+  p.graphs = {g};
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  EXPECT_EQ(r.outputs, (std::vector<std::string>{"height"}));
+  EXPECT_EQ(r.graph.find("o1"), nullptr);
+  // With nothing connected there is no PBR output left.
+  p.graphs[0].nodes = {output("o1", "normal", "")};
+  EXPECT_EQ(prep(p, p.graphs[0]).category, "no PBR output");
+}
+
 TEST(Prep, RejectsNoPbrOutput) {
   Package p;
   Graph g;
