@@ -408,3 +408,28 @@ TEST(Prep, RunIsDeterministicWithUniqueNames) {
 
 }  // namespace
 }  // namespace mm
+
+namespace mm {
+namespace {
+
+TEST(PrepCli, WritesReportAndRejectsMissingOutput) {
+  test::TempDir dir("mm_prep_cli");
+  Package p;
+  Graph g;
+  g.name = "G";
+  g.nodes = {uniform("a", {1, 0, 0, 1}), output("o", "roughness", "a")};
+  p.graphs = {g};
+  auto in = dir.write("in/x.sbs", write_sbs(p));
+  auto run = test::run_multimat({"prep", in.string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "x__g.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report.json"));
+  auto usage = test::run_multimat({"prep", in.string()});
+  EXPECT_EQ(usage.exit_code, 2);
+  EXPECT_NE(usage.err.find("-o DIR"), std::string::npos) << usage.err;
+  auto missing = test::run_multimat({"prep", (dir / "nope").string(), "-o", (dir / "o2").string()});
+  EXPECT_EQ(missing.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace mm
