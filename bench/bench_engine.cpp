@@ -77,11 +77,12 @@ void BM_graph50_incremental(benchmark::State& state) {
   Engine e;
   e.evaluate(g, o);
   Node& last = g.nodes.back();  // n49, a blur
-  float v = 1.f;
+  float v = 2.f;
   int executed = 0;
   for (auto _ : state) {
-    // Change one parameter of the last node: exactly that node re-runs.
-    v = v > 20.f ? 1.f : v + 1.f;
+    // Change one parameter of the last node to a value not seen before (so it is not a cache
+    // hit): exactly that node re-runs.
+    v += 1.f / 1024.f;
     last.params["intensity"].value = v;
     auto r = e.evaluate(g, o);
     executed = r.executed;

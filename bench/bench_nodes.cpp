@@ -1,5 +1,6 @@
 // Per-node benchmarks: every implemented atomic node at 512² and 2048² on random inputs, against
-// a plain memory copy of the node's largest image (input or output), with the same thread pool.
+// a plain memory copy of the bytes the node moves (the larger of its inputs and its outputs),
+// with the same thread pool.
 // Radius benchmarks show that blurs cost O(1) per pixel in their radius.
 #include <benchmark/benchmark.h>
 
@@ -48,8 +49,9 @@ void run_node(benchmark::State& state, const std::string& name,
   std::vector<std::shared_ptr<Image>> held;
   std::vector<const Image*> inputs;
   for (size_t k = 0; k < def->inputs.size(); ++k) {
-    PortType t = def->inputs[k].type == PortType::Variant ? (color ? PortType::Color : PortType::Gray)
-                                                           : def->inputs[k].type;
+    PortType t = def->inputs[k].type == PortType::Variant
+                     ? (color ? PortType::Color : PortType::Gray)
+                     : def->inputs[k].type;
     held.push_back(random_image(size, t == PortType::Gray ? 1 : 4, 17 + k));
     inputs.push_back(held.back().get());
   }
@@ -69,21 +71,26 @@ void run_node(benchmark::State& state, const std::string& name,
   while ((1 << log2) < size) ++log2;
   uint64_t bytes = 0;
   for (auto _ : state) {
-    NodeContext ctx{node, *def, opts, params, inputs, channels, size, size, log2, log2, 0, 3,
-                    color, pool, {}, nullptr};
+    NodeContext ctx{node, *def, opts, params, inputs, channels, size, size,
+                    log2, log2, 0,    3,      color,  pool,     {},   nullptr};
     ctx.outputs.resize(def->outputs.size());
-    fn(ctx);
+    try {
+      fn(ctx);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
     bytes = 0;
     for (const auto& o : ctx.outputs) bytes += o->bytes();
     benchmark::DoNotOptimize(ctx.outputs.front()->data());
   }
   state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
-  // The baseline is a copy of the node's largest image (an input or an output): a node that
-  // reads four channels and writes one is compared with copying the four-channel image.
-  int widest = 0;
-  for (int c : channels) widest = std::max(widest, c);
-  for (const Image* in : inputs) widest = std::max(widest, in->channels());
-  state.counters["channels"] = widest;
+  // The baseline copies as many bytes as the node moves on its larger side: the sum of its
+  // input images or of its output images, whichever is larger (in float channels per pixel).
+  int in_ch = 0, out_ch = 0;
+  for (int c : channels) out_ch += c;
+  for (const Image* in : inputs) in_ch += in->channels();
+  state.counters["channels"] = std::max(in_ch, out_ch);
 }
 
 // The baseline: copying the bytes of a `channels`-channel image of the benchmark size.
@@ -107,14 +114,20 @@ void BM_memcpy(benchmark::State& state) {
   }
   state.SetBytesProcessed(static_cast<int64_t>(n * sizeof(float)) * state.iterations());
 }
-BENCHMARK(BM_memcpy)->ArgsProduct({{512, 2048}, {1, 4}})->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_memcpy)
+    ->ArgsProduct({{512, 2048}, {1, 2, 4, 5, 8, 9, 12}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 void register_node_benchmarks() {
   for (const auto& def : Catalog::builtin().nodes()) {
     if (def->kind != NodeKind::Atomic || !find_node_impl(def->name)) continue;
     std::string name = def->name;
-    benchmark::RegisterBenchmark(("BM_node/" + name).c_str(),
-                                 [name](benchmark::State& s) { run_node(s, name); })
+    std::map<std::string, Value> overrides;
+    if (name == "bitmap") overrides["bitmapresourcepath"] = std::string("bench.png");
+    benchmark::RegisterBenchmark(
+        ("BM_node/" + name).c_str(),
+        [name, overrides](benchmark::State& s) { run_node(s, name, overrides); })
         ->Arg(512)
         ->Arg(2048)
         ->Unit(benchmark::kMicrosecond)
@@ -142,6 +155,8 @@ void register_node_benchmarks() {
 }  // namespace
 
 // Called from main (after static initialization registered the node implementations).
-void register_bench_nodes() { register_node_benchmarks(); }
+void register_bench_nodes() {
+  register_node_benchmarks();
+}
 
 }  // namespace mm

@@ -54,15 +54,18 @@ def main(path):
         b = runs.get(f"BM_memcpy/{size}/{channels}/real_time")
         return ms(b) if b else None
 
-    w("## Atomic nodes against a memory copy of their output bytes")
+    w("## Atomic nodes against a memory copy of their bytes")
     w("")
-    w("`ratio` = node time / time of copying the node's largest image (its widest input or output, "
-      "float32, same size) with the same thread pool; `channels` is that image's channel count. "
+    w("`ratio` = node time / time of a plain memory copy of the bytes the node moves: float32 images "
+      "of the node's size with `channels` channels in all (the larger of the sum over its inputs and "
+      "the sum over its outputs), copied with the same thread pool into a fresh buffer. "
       "Per-pixel nodes are required to stay within 3x at 512².")
     w("")
     w("| node | channels | 512² ms | ratio 512² | 2048² ms | ratio 2048² | per-pixel target |")
     w("|---|---|---|---|---|---|---|")
-    names = sorted({n.split("/")[1] for n in runs if n.startswith("BM_node/")})
+    # The processors' cost is their function graph's, benchmarked separately.
+    names = sorted({n.split("/")[1] for n in runs if n.startswith("BM_node/")} -
+                   {"pixelprocessor", "valueprocessor"})
     failures = []
     for name in names:
         cells = [name]
@@ -77,7 +80,7 @@ def main(path):
             base = memcpy_ms(size, ch)
             t = ms(b)
             ratio = t / base if base else float("nan")
-            row[size] = (f"{t:.3f}", f"{ratio:.2f}")
+            row[size] = (f"{t:.4g}", f"{ratio:.2f}")
         cells.append(str(ch) if ch else "-")
         for size in (512, 2048):
             cells += list(row[size])
@@ -90,7 +93,7 @@ def main(path):
         else:
             cells.append("")
         w("| " + " | ".join(cells) + " |")
-    for ch in (1, 4):
+    for ch in (1, 2, 4, 5, 8, 9, 12):
         for size in (512, 2048):
             t = memcpy_ms(size, ch)
             if t:
