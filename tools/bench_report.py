@@ -45,8 +45,8 @@ def main(path):
     w("")
     w(f"- machine: {cpu_model()}, {ctx.get('num_cpus')} cores, {ctx.get('mhz_per_cpu')} MHz, "
       f"{platform.system()} {platform.release()}")
-    w(f"- run: {ctx.get('date')}, library build type {ctx.get('library_build_type')}, "
-      f"multimat built Release (-O3 -march=x86-64-v2)")
+    w(f"- run: {ctx.get('date')}; multimat built Release (-O3 -march=x86-64-v2); "
+      f"Google Benchmark library build: {ctx.get('library_build_type')}")
     w("- times are wall-clock per call (real time), all threads of the pool in use")
     w("")
 
@@ -98,6 +98,11 @@ def main(path):
             t = memcpy_ms(size, ch)
             if t:
                 w(f"\nmemory copy, {ch} channel(s), {size}²: {t:.3f} ms")
+    w("")
+    w("At 2048² the buffers are larger than glibc's mmap threshold, so every fresh output (and the "
+      "copy's fresh destination) is page-faulted on first touch; on this virtual machine that "
+      "dominates both, and ratios near 1 there mean the node costs about as much as touching its "
+      "memory. The 512² column is the one the targets refer to.")
     w("")
     if failures:
         w(f"Per-pixel nodes over the 3x target in this run: {', '.join(failures)}.")
