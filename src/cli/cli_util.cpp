@@ -45,7 +45,7 @@ namespace {
 }
 }  // namespace
 
-LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name) {
+LoadedGraph load_package(const std::filesystem::path& path) {
   const std::string file = path.string();
   LoadedGraph out;
   std::string ext = path.extension().string();
@@ -58,6 +58,17 @@ LoadedGraph load_graph(const std::filesystem::path& path, const std::string& nam
   } catch (const UserError& e) {
     rethrow_with(e, file);
   }
+  if (out.package.graphs.empty()) fail_file(file, "the file holds no graph");
+  return out;
+}
+
+LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name) {
+  LoadedGraph out = load_package(path);
+  pick_graph(out, name, path.string());
+  return out;
+}
+
+void pick_graph(LoadedGraph& out, const std::string& name, const std::string& file) {
   const auto& graphs = out.package.graphs;
   if (graphs.empty()) fail_file(file, "the file holds no graph");
   std::string names;
@@ -66,12 +77,12 @@ LoadedGraph load_graph(const std::filesystem::path& path, const std::string& nam
     if (graphs.size() > 1)
       fail_file(file, "the file holds " + std::to_string(graphs.size()) + " graphs (" + names +
                           "); choose one with --graph NAME");
-    return out;
+    return;
   }
   for (size_t i = 0; i < graphs.size(); ++i)
     if (graphs[i].name == name) {
       out.index = i;
-      return out;
+      return;
     }
   fail_file(file, "no graph '" + name + "' in the file (it has: " + names + ")");
 }

@@ -26,6 +26,10 @@ struct LoadedGraph {
 // Reads a CompactSBS file (or a Substance .sbs package, by extension) and picks graph `name`
 // (empty: the only graph). Throws UserError naming the file.
 LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name = {});
+// Reads the whole file (index 0; no check of how many graphs it holds).
+LoadedGraph load_package(const std::filesystem::path& path);
+// Selects graph `name` (empty: the only graph) in `loaded`; throws UserError naming `file`.
+void pick_graph(LoadedGraph& loaded, const std::string& name, const std::string& file);
 
 // Loader for bitmap resources of a graph: `pkg:///id?...` names a package resource (its linked
 // file), anything else is a file path. Either resolves relative to the graph file's folder and

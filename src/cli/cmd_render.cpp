@@ -58,6 +58,8 @@ int log2_exact(int n) {
   return k;
 }
 
+int render_graph(const CliOptions& o, const cli::LoadedGraph& loaded, const fs::path& graph_path);
+
 int run_render(const CliOptions& o) {
   if (o.positional.size() != 1)
     throw UsageError(o.positional.empty() ? "render needs a GRAPH file"
@@ -66,10 +68,40 @@ int run_render(const CliOptions& o) {
   if (o.output.empty()) throw UsageError("render needs an output directory (-o DIR)");
   const fs::path graph_path = o.positional[0];
   const std::string graph_file = graph_path.string();
+
+  // A package with several graphs and no --graph: every graph into DIR/<graph name>/.
+  cli::LoadedGraph loaded = cli::load_package(graph_path);
+  if (o.graph.empty() && loaded.package.graphs.size() > 1) {
+    const RenderCliSettings settings{o.render_scene, o.render_size, o.env, o.normal_format,
+                                     o.previews};
+    check_render_settings(settings);
+    int status = kExitOk;
+    for (size_t i = 0; i < loaded.package.graphs.size(); ++i) {
+      loaded.index = i;
+      const std::string sub = safe_stem(loaded.graph().name);
+      CliOptions each = o;
+      each.output = (fs::path(o.output) / sub).string();
+      if (!o.previews.empty()) each.previews = (fs::path(o.previews) / sub).string();
+      try {
+        if (render_graph(each, loaded, graph_path) != kExitOk) status = kExitBadInput;
+      } catch (const UserError& e) {
+        Diagnostic d = e.diagnostic();
+        if (d.file.empty()) d.file = graph_file;
+        if (d.graph.empty()) d.graph = loaded.graph().name;
+        cli::print_diagnostic(d);
+        status = kExitBadInput;
+      }
+    }
+    return status;
+  }
+  cli::pick_graph(loaded, o.graph, graph_file);
+  return render_graph(o, loaded, graph_path);
+}
+
+int render_graph(const CliOptions& o, const cli::LoadedGraph& loaded, const fs::path& graph_path) {
+  const std::string graph_file = graph_path.string();
   const bool show = cli::progress_enabled(o.quiet);
   const Catalog& cat = Catalog::builtin();
-
-  const cli::LoadedGraph loaded = cli::load_graph(graph_path, o.graph);
   const Graph& g = loaded.graph();
   Diagnostics diags = validate(g, cat);
   for (auto& d : diags)
@@ -114,8 +146,8 @@ int run_render(const CliOptions& o) {
     if (d.file.empty()) d.file = graph_file;
   cli::print_diagnostics(r.diagnostics);
   if (!r.ok()) {
-    std::fprintf(stderr, "multimat: error: %s: evaluation failed; nothing written\n",
-                 graph_file.c_str());
+    std::fprintf(stderr, "multimat: error: %s: graph %s: evaluation failed; nothing written\n",
+                 graph_file.c_str(), g.name.c_str());
     return kExitBadInput;
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -169,7 +201,8 @@ Subcommand make_render() {
       "[--normal-format directx|opengl] [--previews DIR]";
   c.details =
       "Writes one file per graph output: basecolor, normal, roughness, metallic, height (by "
-      "usage),\nothers by identifier. Files are written only when the whole graph evaluated; "
+      "usage),\nothers by identifier. A package of several graphs without --graph renders each "
+      "graph into\nDIR/<graph name>/. Files are written only when the whole graph evaluated; "
       "each is written\natomically. Bitmap paths in the graph resolve relative to its folder and "
       "may not leave it.";
   c.example = "multimat render examples/brick_wall.yaml --size 1024 --seed 3 -o out/";

@@ -384,3 +384,33 @@ TEST(Cli, ReadsSbsPackages) {
 
 }  // namespace
 }  // namespace mm::test
+
+namespace mm {
+namespace {
+
+// A package of two graphs rendered without --graph writes each graph into DIR/<graph name>/;
+// with --graph only the one chosen.
+TEST(Cli, RenderPackageWritesEveryGraph) {
+  test::TempDir dir("mm_cli_pkg");
+  const std::string graph =
+      "nodes:\n"
+      "- {id: u, type: uniform, params: {colorswitch: false, outputcolor: [0.5, 0.5, 0.5, 1]}}\n"
+      "- {id: height, type: output, usage: height, identifier: height, in: {inputNodeOutput: u}}\n";
+  std::filesystem::path p = dir.write(
+      "pkg.yaml", "package: two\n---\ngraph: first\n" + graph + "---\ngraph: second\n" + graph);
+  const std::filesystem::path out = dir / "maps";
+  test::CliRun r = test::run_multimat(
+      {"render", p.string(), "--size", "8", "--render", "none", "-o", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "first" / "height.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "second" / "height.png"));
+  const std::filesystem::path one = dir / "one";
+  r = test::run_multimat({"render", p.string(), "--graph", "second", "--size", "8", "--render",
+                          "none", "-o", one.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(one / "height.png"));
+  EXPECT_FALSE(std::filesystem::exists(one / "first"));
+}
+
+}  // namespace
+}  // namespace mm
