@@ -144,7 +144,25 @@ def main(path):
         w(f"Speed-up of incremental over full evaluation: **{ms(full) / ms(inc):.1f}x**.")
         w("")
 
-    rest = [n for n in runs if not n.startswith(("BM_node/", "BM_memcpy", "BM_radius/", "BM_graph50/"))]
+    pp = runs.get("BM_fn/pixelprocessor_20ops/512/real_time")
+    loop = runs.get("BM_fn/plain_loop_20ops/512/real_time")
+    if pp and loop:
+        w("## Pixel processor (20 arithmetic opcodes, 512², grayscale)")
+        w("")
+        w("The pixel processor node evaluated through the engine (function compiled, then run over "
+          "blocks of pixels) against the same 20 operations written as a plain C++ loop over the "
+          "pixels with the same thread pool. Target: within 4x.")
+        w("")
+        w("| implementation | ms |")
+        w("|---|---|")
+        w(f"| pixel processor | {ms(pp):.3f} |")
+        w(f"| plain C++ loop | {ms(loop):.3f} |")
+        w("")
+        w(f"Ratio: **{ms(pp) / ms(loop):.2f}x**.")
+        w("")
+
+    rest = [n for n in runs if not n.startswith(("BM_node/", "BM_memcpy", "BM_radius/", "BM_graph50/",
+                                                 "BM_fn/"))]
     if rest:
         w("## Other benchmarks")
         w("")
