@@ -13,22 +13,16 @@
 #include "core/value.h"
 #include "engine/engine.h"
 #include "graph/graph.h"
+#include "support/test_images.h"
 
 namespace mm::spatial_test {
 
 inline Image make_gray(int w, int h, const std::function<float(int, int)>& fn) {
-  Image img(w, h, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) *img.at(x, y) = fn(x, y);
-  return img;
+  return test::gray_image(w, h, fn);
 }
 
 inline Image make_color(int w, int h, const std::function<float(int, int, int)>& fn) {
-  Image img(w, h, 4);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int k = 0; k < 4; ++k) img.at(x, y)[k] = fn(x, y, k);
-  return img;
+  return test::color_image(w, h, fn);
 }
 
 // Deterministic pseudo-random values in [0, 1) (a hash of the coordinates).
@@ -43,13 +37,7 @@ inline float noise(int x, int y, int k = 0) {
 
 // out(x, y) = in(x - dx, y - dy), wrapping.
 inline Image shifted(const Image& in, int dx, int dy) {
-  Image out(in.width(), in.height(), in.channels());
-  for (int y = 0; y < in.height(); ++y)
-    for (int x = 0; x < in.width(); ++x) {
-      const float* s = in.at_wrap(x - dx, y - dy);
-      for (int k = 0; k < in.channels(); ++k) out.at(x, y)[k] = s[k];
-    }
-  return out;
+  return test::shift_wrap(in, dx, dy);
 }
 
 inline double total(const Image& img, int channel = 0) {
