@@ -3,15 +3,17 @@
 #   scripts/test.sh            release build, all tests except those labelled `slow`
 #   scripts/test.sh --all      include the slow suites
 #   scripts/test.sh --asan     address + undefined-behaviour sanitizer build (clang), unit tests
+# Test naming: gtest suites named Slow* count as slow (like the `slow` label); suites named Heavy*
+# run in the release pass but not under the sanitizers (about 5x slower there).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 preset=release
-ctest_args=(-LE slow)
+ctest_args=(-LE slow -E '(^|/)Slow')
 for a in "$@"; do
   case "$a" in
     --all) ctest_args=() ;;
-    --asan) preset=asan ;;
+    --asan) preset=asan ctest_args=(-LE slow -E '(^|/)(Slow|Heavy)') ;;
     *) echo "usage: scripts/test.sh [--all] [--asan]" >&2; exit 2 ;;
   esac
 done
