@@ -1,0 +1,72 @@
+#pragma once
+// The model interface of node-by-node synthesis (docs/synthesis.md). A model sees the
+// conditioning (an optional target render), the graph generated so far and the prompt mode,
+// and proposes candidates for the next node: the CompactSBS text of one node definition
+// ("- {id: ..., type: ...}"), or the end-of-graph marker. The search (synth/search.h) parses,
+// checks, repairs and executes every candidate; a model never needs to be right, only useful.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "graph/graph.h"
+
+namespace mm {
+
+// How the graph so far is shown to the model (DESIGN.md, "Two multimodal conditionings").
+enum class PromptMode {
+  Text,   // the graph so far as CompactSBS
+  Mixed,  // every node's definition without parameters, its output type, and its 140² preview
+  Graph,  // one picture of the graph so far, node boxes with previews (<= 6,144 vision tokens)
+};
+const char* prompt_mode_name(PromptMode m);  // "text", "mixed", "graph"
+// Parses "text" / "mixed" / "graph"; throws UserError naming `field_for_errors` otherwise.
+PromptMode parse_prompt_mode(const std::string& s, const std::string& field_for_errors = "mode");
+
+// The text a model emits instead of a node when the material is complete.
+inline constexpr const char* kEndOfGraph = "END";
+
+// One generated node's state as the model sees it.
+struct NodeState {
+  std::string id;
+  std::string type;         // catalog name
+  std::vector<bool> color;  // per output of the node: colour (true) or grayscale (false)
+  ImagePtr preview;         // 140² RGBA preview of its first output (null if none)
+};
+
+struct GenerationContext {
+  PromptMode mode = PromptMode::Text;
+  const Image* target = nullptr;  // 512² render of the target material (inverse generation)
+  const Graph* graph = nullptr;   // the graph so far: header (name, exposed params) and nodes
+  std::vector<NodeState> nodes;   // one per node of *graph, in the same order
+  // Constraint text for servers that accept one (synth/grammar.h), empty when unconstrained.
+  std::string grammar_gbnf;
+};
+
+struct SampleOptions {
+  int n = 1;                 // candidates wanted (a model may return fewer)
+  double temperature = 0.8;  // the paper's sampling settings
+  double top_p = 0.95;
+  uint64_t seed = 0;     // deterministic models: same context + seed -> same candidates
+  int max_tokens = 512;  // one node definition
+  double timeout_seconds = 60;
+};
+
+struct Candidate {
+  std::string text;    // one node definition, or kEndOfGraph
+  double logprob = 0;  // the model's log probability when it reports one (0: unknown)
+};
+
+class Model {
+ public:
+  virtual ~Model() = default;
+  // Throws UserError (naming the server/model) when the model cannot answer at all, e.g. a
+  // server that keeps failing after its retries; returning garbage text is not an error here.
+  virtual std::vector<Candidate> next_nodes(const GenerationContext& ctx,
+                                            const SampleOptions& options) = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace mm
