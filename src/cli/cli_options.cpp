@@ -46,8 +46,8 @@ const std::vector<CliOption>& build_table() {
       {{"-o", "--output"},
        "PATH",
        "render, prep, report: output directory (created if missing); diff: difference image "
-       "written on failure; viz: the picture file",
-       {"render", "diff", "prep", "viz", "report"},
+       "written on failure; viz: the picture file; train: the model file",
+       {"render", "diff", "prep", "viz", "report", "train"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --output: empty path");
          o.output = v;
@@ -182,6 +182,15 @@ const std::vector<CliOption>& build_table() {
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --contact-sheet: empty path");
          o.contact_sheet = v;
+       }},
+
+      {{"--exclude-split"},
+       "FILE",
+       "a split file (materials/split.yaml) whose held-out materials are never trained on",
+       {"train"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --exclude-split: empty path");
+         o.exclude_split = v;
        }},
 
       {{"--fail"},

@@ -48,6 +48,9 @@ struct CliOptions {
 
   // diff
   DiffThresholds diff;
+
+  // train
+  std::string exclude_split;  // --exclude-split FILE
 };
 
 struct CliOption {
