@@ -368,6 +368,36 @@ class Prep {
   }
 };
 
+// A package of Substance's standard node library: `sbs://<name>.sbs` at the library root. Other
+// sbs:// paths (sbs://materials/pbr/concrete_044.sbs) are Substance's bundled materials, graphs
+// that ship with Designer's resources but are not library nodes.
+bool is_standard_library_package(const std::string& p) {
+  constexpr std::string_view scheme = "sbs://";
+  if (p.rfind(scheme, 0) != 0) return false;
+  std::string_view rest = std::string_view(p).substr(scheme.size());
+  return rest.size() > 4 && rest.ends_with(".sbs") && rest.find('/') == std::string_view::npos;
+}
+
+// Only standard-library nodes stay as references (DESIGN: preprocessing). Local instances are
+// inlined before this runs, so a remaining library node of the file's own interface (not in the
+// catalog) whose package is not a standard-library package refers to a graph prep cannot see:
+// the graph is dropped. A standard-library node the catalog lacks is kept (it is a missing node
+// type of ours, counted by the corpus coverage, not a property of the graph).
+void check_references(const Graph& g) {
+  for (const Node& n : g.nodes) {
+    if (!n.custom_def || n.custom_def->kind != NodeKind::Library) continue;
+    const std::string& p = n.custom_def->sbs_package;
+    if (is_standard_library_package(p)) continue;
+    std::string what = p.rfind("sbs://", 0) == 0
+                           ? "is outside Substance's node library (a bundled material, not a "
+                             "standard-library node)"
+                           : "is neither a standard-library package nor a local file";
+    reject("dependency not inlinable", "node " + n.id + ": dependency '" + p + "' " + what +
+                                           "; its graph '" + n.custom_def->sbs_graph +
+                                           "' is not available to inline");
+  }
+}
+
 void check_content(const Graph& g) {
   for (const Node& n : g.nodes) {
     std::string filter = n.custom_def ? n.custom_def->sbs_filter : std::string();
@@ -424,6 +454,7 @@ PrepGraphResult prep_graph(const PrepPackage& pkg, const Graph& g, const PrepLoa
     prep.inline_all(pkg, w, 0, stack);
     prune(w, roots);
     // 5. Rejections.
+    check_references(w);
     check_content(w);
     if (int(w.nodes.size()) > opts.max_nodes)
       reject("too many nodes", std::to_string(w.nodes.size()) + " nodes after inlining (limit " +
@@ -636,6 +667,12 @@ std::string prep_report_markdown(const PrepReport& r) {
   md += "Files: " + std::to_string(r.files) + ", graphs: " + std::to_string(r.entries.size()) +
         ", kept: " + std::to_string(r.kept()) + ", dropped: " + std::to_string(r.dropped()) +
         "\n\n";
+  md +=
+      "Library instances: standard-library nodes (`sbs://<name>.sbs`) stay as references; "
+      "sub-graphs of the same package or of a local .sbs file are inlined. Any other "
+      "dependency is dropped with its graph: a compiled .sbsar or a package outside the node "
+      "library (Substance's bundled materials, `sbs://materials/...`) is `dependency not "
+      "inlinable`, a local file that is absent is `dependency not found`.\n\n";
   std::map<std::string, int> by_reason;
   for (const auto& e : r.entries)
     if (!e.kept) ++by_reason[e.category];

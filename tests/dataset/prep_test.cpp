@@ -335,6 +335,59 @@ TEST(Prep, RejectsMissingDependency) {
   EXPECT_NE(r.reason.find("libs/missing.sbs"), std::string::npos) << r.reason;
 }
 
+// Graph "main": a library instance of `package`/`graph` (not in the catalog) into baseColor.
+Package library_reference_package(const std::string& package, const std::string& graph) {
+  auto d = std::make_shared<NodeDef>();
+  d->name = package + "/" + graph;
+  d->kind = NodeKind::Library;
+  d->sbs_package = package;
+  d->sbs_graph = graph;
+  d->label = graph;
+  d->category = "custom";
+  d->doc = "test";
+  PortDef o;
+  o.name = "basecolor";
+  o.type = PortType::Color;
+  d->outputs.push_back(o);
+  for (const auto& c : Catalog::builtin().common_params()) d->params.push_back(c);
+  Node n;
+  n.id = "ref_1";
+  n.type = d->name;
+  n.custom_def = d;
+  Package p;
+  p.identifier = "pkg";
+  Graph m;
+  m.name = "main";
+  m.nodes = {n, output("basecolor", "baseColor", "ref_1")};
+  p.graphs = {m};
+  return p;
+}
+
+TEST(Prep, KeepsStandardLibraryReferenceAndDropsOtherPackages) {
+  // A standard-library node stays a reference, even one the catalog lacks (a missing type).
+  Package lib = library_reference_package("sbs://not_yet_in_catalog.sbs", "not_yet_in_catalog");
+  auto kept = prep(lib, lib.graphs[0]);
+  EXPECT_TRUE(kept.kept) << kept.reason;
+  // Substance's bundled materials live outside the node library: nothing to inline.
+  Package mat = library_reference_package("sbs://materials/pbr/concrete_044.sbs", "concrete_044");
+  auto r = prep(mat, mat.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "dependency not inlinable");
+  EXPECT_NE(r.reason.find("node ref_1"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("sbs://materials/pbr/concrete_044.sbs"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("bundled material"), std::string::npos) << r.reason;
+  // Any other scheme is no standard-library package either.
+  Package other = library_reference_package("https://example.com/x.sbs", "x");
+  auto o = prep(other, other.graphs[0]);
+  EXPECT_FALSE(o.kept);
+  EXPECT_EQ(o.category, "dependency not inlinable");
+  // Only what the PBR outputs reach counts: an unused bundled material does not drop the graph.
+  mat.graphs[0].nodes.push_back(uniform("red", {1, 0, 0, 1}));
+  mat.graphs[0].find("basecolor")->inputs["inputNodeOutput"] = {"red", ""};
+  auto unused = prep(mat, mat.graphs[0]);
+  EXPECT_TRUE(unused.kept) << unused.reason;
+}
+
 TEST(Prep, RejectsRecursiveSubgraph) {
   Param k;
   k.value = 0.5f;
