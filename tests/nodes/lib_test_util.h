@@ -14,6 +14,7 @@
 #include "core/value.h"
 #include "engine/engine.h"
 #include "graph/graph.h"
+#include "support/one_node.h"
 
 namespace mm::test::libgen {
 
@@ -26,31 +27,17 @@ struct GenRun {
   ThreadPool* pool = nullptr;
 
   Image run(Diagnostics* diags = nullptr) const {
-    Graph g;
-    g.name = "test";
-    g.base_params["format"] = Param{Value{int32_t{3}}, nullptr, std::nullopt};  // float32
-    Node n;
-    n.id = "n";
-    n.type = type;
-    for (const auto& [name, v] : params) n.params[name] = Param{v, nullptr, std::nullopt};
-    g.nodes.push_back(n);
-    EvalOptions opts;
-    opts.size_log2 =
-        Int2{width_log2 >= 0 ? width_log2 : size_log2, height_log2 >= 0 ? height_log2 : size_log2};
-    opts.seed = graph_seed;
-    opts.pool = pool;
-    Engine engine;
-    EvalResult r = engine.evaluate(g, opts);
+    OneNodeGraph one;
+    one.type = type;
+    one.params = params;
+    one.size_log2 = size_log2;
+    one.width_log2 = width_log2;
+    one.height_log2 = height_log2;
+    one.seed = graph_seed;
+    one.pool = pool;
+    const EvalResult r = one.evaluate();
     if (diags) *diags = r.diagnostics;
-    if (!diags) {
-      EXPECT_TRUE(r.ok()) << type << ": " << to_string(r.diagnostics);
-    }
-    ImagePtr img = r.image(g, "n");
-    if (!img) {
-      if (!diags) ADD_FAILURE() << type << " produced no image: " << to_string(r.diagnostics);
-      return Image();
-    }
-    return *img;
+    return one.output(r, diags == nullptr);
   }
 };
 

@@ -13,6 +13,7 @@
 #include "core/value.h"
 #include "engine/engine.h"
 #include "graph/graph.h"
+#include "support/one_node.h"
 #include "support/test_images.h"
 
 namespace mm::test {
@@ -36,49 +37,20 @@ struct NodeRun {
   int size_log2 = 3;
   int tiling = 3;
 
-  // Evaluates; fails the test (and returns an empty image) when the node does not run.
+  // Evaluates; fails the test (and returns an empty image) when the node does not run, unless
+  // `diags` is given: then it receives the diagnostics and nothing is expected.
   Image run(Diagnostics* diags = nullptr) const {
-    Graph g;
-    g.name = "test";
-    g.base_params["format"] = Param{Value{int32_t{format}}, nullptr, std::nullopt};
-    g.base_params["tiling"] = Param{Value{int32_t{tiling}}, nullptr, std::nullopt};
-    EvalOptions opts;
-    int lw = size_log2, lh = size_log2;
-    Node n;
-    n.id = "n";
-    n.type = type;
-    for (const auto& [slot, img] : inputs) {
-      Node in;
-      in.id = "in_" + slot;
-      in.type = img.channels() == 1 ? "input_grayscale" : "input_color";
-      in.params["identifier"] = Param{Value{slot}, nullptr, std::nullopt};
-      g.nodes.push_back(in);
-      n.inputs[slot] = Connection{in.id, ""};
-      opts.inputs[slot] = std::make_shared<Image>(img);
-      lw = 0;
-      while ((1 << lw) < img.width()) ++lw;
-      lh = 0;
-      while ((1 << lh) < img.height()) ++lh;
-    }
-    for (const auto& [name, v] : params) {
-      Param p{v, nullptr, std::nullopt};
-      if (auto it = inherit.find(name); it != inherit.end()) p.inherit = it->second;
-      n.params[name] = p;
-    }
-    g.nodes.push_back(n);
-    opts.size_log2 = Int2{lw, lh};
-    Engine engine;
-    EvalResult r = engine.evaluate(g, opts);
+    OneNodeGraph one;
+    one.type = type;
+    one.params = params;
+    one.inherit = inherit;
+    one.inputs = inputs;
+    one.format = format;
+    one.tiling = tiling;
+    one.size_log2 = size_log2;
+    const EvalResult r = one.evaluate();
     if (diags) *diags = r.diagnostics;
-    if (!diags) {
-      EXPECT_TRUE(r.ok()) << to_string(r.diagnostics);
-    }
-    ImagePtr img = r.image(g, "n");
-    if (!img) {
-      if (!diags) ADD_FAILURE() << "node produced no image: " << to_string(r.diagnostics);
-      return Image();
-    }
-    return *img;
+    return one.output(r, diags == nullptr);
   }
 };
 

@@ -13,6 +13,7 @@
 #include "core/value.h"
 #include "engine/engine.h"
 #include "graph/graph.h"
+#include "support/one_node.h"
 #include "support/test_images.h"
 
 namespace mm::spatial_test {
@@ -76,45 +77,16 @@ struct SpatialRun {
   // Evaluates; fails the test (returning an empty image) unless the node runs, or when
   // `expect_ok` is false just returns what there is (see `result.diagnostics`).
   Image run(bool expect_ok = true) {
-    Graph g;
-    g.name = "spatial_test";
-    g.base_params["format"] = Param{Value{int32_t{3}}, nullptr, std::nullopt};
-    g.base_params["tiling"] = Param{Value{int32_t{tiling}}, nullptr, std::nullopt};
-    EvalOptions opts;
-    int lw = size_log2, lh = size_log2;
-    bool sized = false;
-    Node n;
-    n.id = "node";
-    n.type = type;
-    for (const auto& [slot, img] : inputs) {
-      Node in;
-      in.id = "in_" + slot;
-      in.type = img.channels() == 1 ? "input_grayscale" : "input_color";
-      in.params["identifier"] = Param{Value{slot}, nullptr, std::nullopt};
-      g.nodes.push_back(in);
-      n.inputs[slot] = Connection{in.id, ""};
-      opts.inputs[slot] = std::make_shared<Image>(img);
-      if (!sized) {
-        lw = static_cast<int>(std::lround(std::log2(img.width())));
-        lh = static_cast<int>(std::lround(std::log2(img.height())));
-        sized = true;
-      }
-    }
-    for (const auto& [name, v] : params) n.params[name] = Param{v, nullptr, std::nullopt};
-    g.nodes.push_back(n);
-    opts.size_log2 = Int2{lw, lh};
-    opts.load_resource = loader;
-    Engine engine;
-    result = engine.evaluate(g, opts);
-    if (expect_ok) {
-      EXPECT_TRUE(result.ok()) << to_string(result.diagnostics);
-    }
-    ImagePtr img = result.image(g, "node");
-    if (!img) {
-      if (expect_ok) ADD_FAILURE() << "node produced no image: " << to_string(result.diagnostics);
-      return Image();
-    }
-    return *img;
+    test::OneNodeGraph one;
+    one.type = type;
+    one.node_id = "node";
+    one.params = params;
+    one.inputs = inputs;
+    one.tiling = tiling;
+    one.size_log2 = size_log2;
+    one.loader = loader;
+    result = one.evaluate();
+    return one.output(result, expect_ok);
   }
 
   // The first error diagnostic about the node under test (empty when there is none).
