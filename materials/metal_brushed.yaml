@@ -2,7 +2,7 @@
 # with a few longer scratches and faint handling smudges; fully metallic, anisotropic-looking
 # roughness from the stroke pattern.
 # Exposed parameters: `stroke_length` (how far each brush stroke drags), `scratches` (amount of
-# deeper scratches), `roughness_base` (overall gloss), `tint` (steel, aluminium, titanium colour).
+# deeper, brighter scratches), `roughness_base` (overall gloss), `tint` (steel, aluminium, titanium colour).
 graph: metal_brushed
 params:
   stroke_length: {type: float, default: 40, min: 4, max: 128, widget: slider, label: "Stroke Length"}
@@ -24,10 +24,12 @@ nodes:
 - {id: normal_map, type: normal, in: {input1: grooves}, params: {intensity: 0.6}}
 - {id: tint_color, type: uniform, params: {outputcolor: "=get_float4('tint')"}}
 - {id: shade, type: gradient, in: {input1: brushed}, params: {gradientrgba: [[0, 0.82], [1, 1]]}}
-- {id: color_mix, type: blend, in: {source: shade, destination: tint_color}, params: {blendingmode: multiply}}
+- {id: tinted, type: blend, in: {source: shade, destination: tint_color}, params: {blendingmode: multiply}}
+- {id: scratch_glint, type: uniform, params: {outputcolor: [0.9, 0.9, 0.92, 1]}}
+- {id: color_mix, type: blend, in: {source: scratch_glint, destination: tinted, opacity: scratch_mask}, params: {opacitymult: 0.6}}
 - {id: rough_strokes, type: levels, in: {input1: brushed}, params: {leveloutlow: "=get_float1('roughness_base')", levelouthigh: "=add(get_float1('roughness_base'), 0.12)"}}
 - {id: rough_smudge, type: blend, in: {source: smudge_mask, destination: rough_strokes}, params: {blendingmode: add, opacitymult: 0.08}}
-- {id: rough_map, type: blend, in: {source: scratch_mask, destination: rough_smudge}, params: {blendingmode: add, opacitymult: 0.25}}
+- {id: rough_map, type: blend, in: {source: scratch_mask, destination: rough_smudge}, params: {blendingmode: add, opacitymult: 0.5}}
 - {id: metal_map, type: uniform, params: {colorswitch: false, outputcolor: [1, 1, 1, 1]}}
 - {id: basecolor, type: output, usage: baseColor, identifier: basecolor, in: {inputNodeOutput: color_mix}}
 - {id: normal, type: output, usage: normal, identifier: normal, in: {inputNodeOutput: normal_map}}

@@ -3,7 +3,7 @@
 # plates); a second one gives each panel a random id for height offsets and hazard-stripe
 # accents; bolts at the panel corners; worn, bare-metal edges from the curvature.
 # Exposed parameters: `panels` (large panels across), `subdivision` (share of panels split in
-# four), `wear` (paint worn off the edges), `accent_color` (hazard stripe colour).
+# four), `wear` (paint worn off the edges, scuffed duller paint), `accent_color` (hazard stripe colour).
 graph: scifi_panels
 params:
   panels: {type: int, default: 4, min: 1, max: 12, widget: slider, label: Panels}
@@ -37,7 +37,7 @@ nodes:
 - {id: seamed, type: blend, in: {source: seam_dark, destination: painted}, params: {blendingmode: multiply}}
 - {id: bare_metal, type: uniform, params: {outputcolor: [0.55, 0.56, 0.58, 1]}}
 - {id: color_mix, type: blend, in: {source: bare_metal, destination: seamed, opacity: wear_levels}}
-- {id: rough_paint, type: levels, in: {input1: edge_noise}, params: {leveloutlow: [0.4, 0.4, 0.4, 0.4], levelouthigh: [0.55, 0.55, 0.55, 0.55]}}
+- {id: rough_paint, type: levels, in: {input1: edge_noise}, params: {leveloutlow: "=add(0.3, mul(get_float1('wear'), 0.2))", levelouthigh: "=add(0.45, mul(get_float1('wear'), 0.3))"}}
 - {id: rough_map, type: blend, in: {source: wear_levels, destination: rough_paint}, params: {blendingmode: subtract, opacitymult: 0.25}}
 - {id: metal_map, type: passthrough, in: {input: wear_levels}}
 - {id: basecolor, type: output, usage: baseColor, identifier: basecolor, in: {inputNodeOutput: color_mix}}
