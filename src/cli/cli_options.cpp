@@ -46,8 +46,9 @@ const std::vector<CliOption>& build_table() {
       {{"-o", "--output"},
        "PATH",
        "render, prep, report: output directory (created if missing); diff: difference image "
-       "written on failure; viz: the picture file; train: the model file",
-       {"render", "diff", "prep", "viz", "report", "train"},
+       "written on failure; viz, trace: the picture file; train: the model file; generate: the "
+       "samples' directory",
+       {"render", "diff", "prep", "viz", "report", "train", "generate", "trace"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --output: empty path");
          o.output = v;
@@ -56,7 +57,7 @@ const std::vector<CliOption>& build_table() {
        "N",
        "output size in pixels, a power of two from 1 to 8192 (default: the graph's, else 512; "
        "viz: 256)",
-       {"render", "viz", "report"},
+       {"render", "viz", "report", "generate"},
        [](CliOptions& o, const std::string& v) {
          int64_t n = parse_int_option("--size", v, 1, INT64_MAX);
          if (n > 8192)
@@ -68,7 +69,7 @@ const std::vector<CliOption>& build_table() {
       {{"--seed"},
        "N",
        "random seed (default 0)",
-       {"render", "viz", "report"},
+       {"render", "viz", "report", "generate"},
        [](CliOptions& o, const std::string& v) {
          o.seed = static_cast<uint32_t>(parse_int_option("--seed", v, 0, UINT32_MAX));
        }},
@@ -191,6 +192,84 @@ const std::vector<CliOption>& build_table() {
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --exclude-split: empty path");
          o.exclude_split = v;
+       }},
+
+      {{"--model"},
+       "PATH",
+       "serve, generate: embedded model file (default: the model the build trained; generate "
+       "also takes 'embedded' for it)",
+       {"serve", "generate"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --model: empty path");
+         o.model = v;
+       }},
+
+      {{"--target"},
+       "IMAGE",
+       "generate: PNG or EXR render of the material to reproduce (inverse generation)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --target: empty path");
+         o.target = v;
+       }},
+      {{"--server"},
+       "URL",
+       "generate: an OpenAI-compatible server (vLLM, SGLang, llama.cpp, Ollama, hosted APIs)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --server: empty URL");
+         o.server = v;
+       }},
+      {{"--model-name"},
+       "NAME",
+       "generate: the model's name on --server",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --model-name: empty name");
+         o.model_name = v;
+       }},
+      {{"--mode"},
+       "MODE",
+       "generate: how the graph so far is shown to the model: text, mixed (default) or graph",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         if (v != "text" && v != "mixed" && v != "graph")
+           throw UsageError("option --mode: '" + v + "' is not text, mixed or graph");
+         o.synth_mode = v;
+       }},
+      {{"-n", "--num"},
+       "N",
+       "generate: number of samples (default 1)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         o.num = static_cast<int>(parse_int_option("--num", v, 1, 100000));
+       }},
+      {{"--no-tree-search"},
+       "",
+       "generate: sample whole graphs without checks and validate at the end (the baseline)",
+       {"generate"},
+       [](CliOptions& o, const std::string&) { o.no_tree_search = true; }},
+      {{"--max-nodes"},
+       "N",
+       "generate: node limit of a graph (default 128)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         o.max_nodes = static_cast<int>(parse_int_option("--max-nodes", v, 1, 100000));
+       }},
+      {{"--time-limit"},
+       "S",
+       "generate: wall time limit per sample in seconds (default 300)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         o.time_limit = parse_float_option("--time-limit", v, 0, 1e9);
+       }},
+      {{"--beam"},
+       "N",
+       "generate --target: partial graphs kept at every step (default 3; 0: no guidance, the "
+       "target only scores the result: the unconditional baseline)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         o.beam = static_cast<int>(parse_int_option("--beam", v, 0, 64));
        }},
 
       {{"--fail"},

@@ -51,6 +51,20 @@ struct CliOptions {
 
   // train
   std::string exclude_split;  // --exclude-split FILE
+
+  // serve, generate
+  std::string model;               // --model: embedded model file (empty: the default model)
+
+  // generate: node-by-node synthesis (src/synth/search.h)
+  std::string target;           // --target: image of the material to reproduce
+  std::string server;           // --server URL of an OpenAI-compatible API
+  std::string model_name;       // --model-name on that server
+  std::string synth_mode = "mixed";  // --mode: text | mixed | graph
+  int num = 1;                  // --num: samples
+  bool no_tree_search = false;  // --no-tree-search: the whole-graph baseline
+  int max_nodes = 128;          // --max-nodes
+  double time_limit = 300;      // --time-limit: seconds per sample
+  int beam = 3;                 // --beam: partial graphs kept (with --target)
 };
 
 struct CliOption {
