@@ -11,7 +11,7 @@ params:
 nodes:
 - {id: facets, type: crystal_1, params: {scale: 6}}
 - {id: facets_flat, type: quantize_grayscale, in: {Input: facets}, params: {Quantize: 6}}
-- {id: fracture_lines, type: scratches_1, params: {Pattern_size_width: 30, Pattern_size_height: 700}}
+- {id: fracture_lines, type: scratches_1, params: {Pattern_size_width: 60, Pattern_size_height: 700, Grid_Number: 6}}
 - {id: fracture_mask, type: levels, in: {input1: fracture_lines}, params: {levelouthigh: "=get_float1('fractures')"}}
 - {id: frost_clouds, type: clouds_2, params: {scale: 3}}
 - {id: frost_grain, type: white_noise}
