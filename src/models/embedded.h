@@ -78,8 +78,9 @@ class EmbeddedModel : public Model {
   // temperature and top-p; sorted by decreasing probability (ties by name). For tests and docs.
   std::vector<std::pair<std::string, double>> type_distribution(const GenerationContext& ctx) const;
 
+  struct Impl;  // the sampler's tables (embedded.cpp)
+
  private:
-  struct Impl;
   EmbeddedStats stats_;
   std::string name_;
   const Catalog* catalog_;

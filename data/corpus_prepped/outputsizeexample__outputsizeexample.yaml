@@ -1,0 +1,33 @@
+graph: OutputSizeExample
+doc: "Example substance for testing $outputsize adjustments and resulting output texture resolutions."
+nodes:
+- {id: uniform_1, type: uniform, params: {outputcolor: [1, 1, 1, 1], outputsize: {absolute: [3, 3]}}}
+- {id: polygon_1_1, type: polygon_1, params: {Sides: 4, Explode: 0.02, TriangleSize: [1, 0.4]}}
+- {id: transformation_1, type: transformation, in: {input1: polygon_1_1}, params: {matrix22: [0.70710677, -0.70710677, 0.70710677, 0.70710677], tiling: {absolute: none}}}
+- {id: uniform_2, type: uniform, params: {outputcolor: [1, 0, 0, 1], outputsize: {absolute: [3, 3]}}}
+- {id: uniform_3, type: uniform, params: {outputcolor: [0.5, 0.5, 0.5, 1], outputsize: {absolute: [3, 3]}}}
+- {id: polygon_1_2, type: polygon_1, params: {Sides: 8, Scale: 0.85}}
+- {id: uniform_4, type: uniform, params: {outputsize: {absolute: [3, 3]}}}
+- {id: blend_3, type: blend, in: {source: uniform_4, destination: uniform_3, opacity: polygon_1_2}, params: {outputsize: {relative_to_parent: [0, 0]}}}
+- {id: blend_1, type: blend, in: {source: uniform_2, destination: blend_3, opacity: polygon_1_1}, params: {outputsize: {relative_to_parent: [0, 0]}}}
+- {id: blend_2, type: blend, in: {source: uniform_1, destination: blend_1, opacity: transformation_1}, params: {outputsize: {relative_to_parent: [0, 0]}}}
+- {id: output_1, type: output, usage: baseColor, identifier: basecolor, in: {inputNodeOutput: blend_2}, params: {label: "Base Color", group: Material}}
+- {id: uniform_5, type: uniform, params: {colorswitch: false, outputcolor: [0.5, 0.5, 0.5, 1], outputsize: {absolute: [3, 3]}}}
+- {id: uniform_6, type: uniform, params: {colorswitch: false, outputsize: {absolute: [3, 3]}}}
+- {id: blend_4, type: blend, in: {source: uniform_6, destination: uniform_5, opacity: polygon_1_2}, params: {outputsize: {relative_to_parent: [0, 0]}}}
+- {id: blend_5, type: blend, in: {source: polygon_1_1, destination: transformation_1}, params: {blendingmode: max}}
+- {id: blend_6, type: blend, in: {source: blend_5, destination: blend_4}, params: {blendingmode: max}}
+- {id: normal_1, type: normal, in: {input1: blend_6}, params: {input2alpha: false}}
+- {id: output_2, type: output, usage: normal, identifier: normal, in: {inputNodeOutput: normal_1}, params: {label: Normal, group: Material}}
+- {id: uniform_7, type: uniform, params: {colorswitch: false, outputcolor: [0.5, 0.5, 0.5, 1], outputsize: {absolute: [3, 3]}}}
+- {id: uniform_8, type: uniform, params: {colorswitch: false, outputcolor: [1, 1, 1, 1], outputsize: {absolute: [3, 3]}}}
+- {id: blend_7, type: blend, in: {source: uniform_7, destination: uniform_8, opacity: polygon_1_2}, params: {outputsize: {absolute: [8, 8]}}}
+- {id: uniform_9, type: uniform, params: {colorswitch: false, outputsize: {absolute: [3, 3]}}}
+- {id: blend_8, type: blend, in: {source: uniform_9, destination: blend_7, opacity: blend_5}, params: {outputsize: {absolute: [8, 8]}}}
+- {id: output_3, type: output, usage: roughness, identifier: roughness, in: {inputNodeOutput: blend_8}, params: {label: Roughness, group: Material}}
+- {id: uniform_10, type: uniform, params: {colorswitch: false, outputcolor: [1, 1, 1, 1], outputsize: {absolute: [3, 3]}}}
+- {id: uniform_11, type: uniform, params: {colorswitch: false, outputsize: {absolute: [3, 3]}}}
+- {id: blend_9, type: blend, in: {source: uniform_10, destination: uniform_11, opacity: polygon_1_2}, params: {outputsize: {absolute: [8, 8]}}}
+- {id: uniform_12, type: uniform, params: {colorswitch: false, outputsize: {absolute: [3, 3]}}}
+- {id: blend_10, type: blend, in: {source: uniform_12, destination: blend_9, opacity: blend_5}, params: {outputsize: {absolute: [8, 8]}}}
+- {id: output_4, type: output, usage: metallic, identifier: metallic, in: {inputNodeOutput: blend_10}, params: {label: Metallic, group: Material}}

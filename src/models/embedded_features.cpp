@@ -1,0 +1,141 @@
+#include "models/embedded_features.h"
+
+#include <algorithm>
+
+#include "compact/compact.h"
+#include "core/diagnostic.h"
+
+namespace mm::embedded {
+
+std::vector<SeqNode> make_sequence(const Graph& g, const Catalog& catalog,
+                                   const GraphTypes* types) {
+  GraphTypes inferred;
+  if (!types) {
+    inferred = infer_types(g, catalog);
+    types = &inferred;
+  }
+  std::vector<SeqNode> seq;
+  seq.reserve(g.nodes.size());
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const Node& n = g.nodes[i];
+    SeqNode s;
+    s.id = n.id;
+    s.def = catalog.find(n.type);
+    s.type = s.def ? n.type : kUnknownToken;
+    s.output = s.def && s.def->kind == NodeKind::Output;
+    if (s.output) {
+      auto it = n.params.find("usage");
+      if (it != n.params.end())
+        if (auto u = std::get_if<std::string>(&it->second.value)) s.usage = canonical_usage(*u);
+    }
+    const NodeDef* d = node_def(n, catalog);
+    if (d)
+      for (const PortDef& o : d->outputs) s.out_names.push_back(o.name);
+    if (i < types->outputs.size())
+      for (PortType t : types->outputs[i]) s.color.push_back(t == PortType::Color);
+    s.color.resize(s.out_names.size(), false);
+    // Reading a source marks it consumed (sources are always earlier in CompactSBS order).
+    for (const auto& [slot, c] : n.inputs) {
+      auto it = index.find(c.node);
+      if (it != index.end()) seq[it->second].consumed = true;
+    }
+    index.emplace(n.id, static_cast<int>(i));
+    seq.push_back(std::move(s));
+  }
+  return seq;
+}
+
+std::string size_bucket(int i) {
+  static const int bounds[] = {65, 33, 17, 9, 5, 3, 2, 1, 0};
+  for (int b : bounds)
+    if (i >= b) return std::to_string(b);
+  return "0";
+}
+
+std::string distance_bucket(int d) {
+  static const int bounds[] = {17, 9, 5, 3, 2, 1};
+  for (int b : bounds)
+    if (d >= b) return std::to_string(b);
+  return "1";
+}
+
+std::string port_key(PortType t) {
+  switch (t) {
+    case PortType::Gray:
+      return "gray";
+    case PortType::Color:
+      return "color";
+    case PortType::Variant:
+      return "variant";
+    case PortType::Any:
+      return "any";
+  }
+  return "any";
+}
+
+int output_count(const std::vector<SeqNode>& seq) {
+  int n = 0;
+  for (const SeqNode& s : seq) n += s.output;
+  return n;
+}
+
+StepKeys step_keys(const std::vector<SeqNode>& seq) {
+  const int n = static_cast<int>(seq.size());
+  std::string p1 = n >= 1 ? seq[n - 1].type : kStartToken;
+  std::string p2 = n >= 2 ? seq[n - 2].type : kStartToken;
+  if (n >= 1 && seq[n - 1].output) p1 = kOutputToken;
+  if (n >= 2 && seq[n - 2].output) p2 = kOutputToken;
+  std::string o = "o" + std::to_string(std::min(output_count(seq), 5));
+  // Open ends: nodes nobody reads yet, by the channel of their first output.
+  bool open_gray = false, open_color = false;
+  for (const SeqNode& s : seq) {
+    if (s.output || s.consumed || s.color.empty()) continue;
+    (s.color[0] ? open_color : open_gray) = true;
+  }
+  std::string open = std::string(open_gray ? "g" : "-") + (open_color ? "c" : "-");
+  return {p2 + " " + p1 + " " + o, p1 + " " + o, o + " " + size_bucket(n) + " " + open};
+}
+
+std::string usage_key(const std::vector<SeqNode>& seq) {
+  std::string k;
+  for (const char* u : kPbrUsages) {
+    if (!usage_present(seq, u)) continue;
+    if (!k.empty()) k += ',';
+    k += u;
+  }
+  return k.empty() ? "-" : k;
+}
+
+bool usage_present(const std::vector<SeqNode>& seq, const std::string& usage) {
+  for (const SeqNode& s : seq)
+    if (s.output && s.usage == usage) return true;
+  return false;
+}
+
+bool usage_wants_color(const std::string& usage) {
+  return usage == "baseColor" || usage == "normal";
+}
+
+std::string param_text(const Node& n, const std::string& param, const Catalog& catalog) {
+  auto it = n.params.find(param);
+  if (it == n.params.end()) return {};
+  Node m;
+  m.id = "x";
+  m.type = n.type;
+  m.params.emplace(param, it->second);
+  std::string text;
+  try {
+    text = write_compact_node(m, catalog);
+  } catch (const UserError&) {
+    return {};
+  }
+  const std::string prefix = "params: {" + param + ": ";
+  size_t pos = text.find(prefix);
+  if (pos == std::string::npos || text.size() < pos + prefix.size() + 3) return {};
+  if (text.compare(text.size() - 3, 3, "}}\n") != 0) return {};
+  size_t start = pos + prefix.size();
+  return text.substr(start, text.size() - 3 - start);
+}
+
+}  // namespace mm::embedded
