@@ -70,9 +70,37 @@ set_target_properties(multimat::lib PROPERTIES
 add_executable(multimat src/cli/main.cpp)
 target_link_libraries(multimat PRIVATE multimat::lib)
 
+# The default embedded model (docs/embedded_model.md): trained by the freshly built multimat from
+# the repository's graphs, held-out materials excluded; the same inputs give the same bytes.
+set(MM_DEFAULT_MODEL ${CMAKE_BINARY_DIR}/models/default_model.json)
+set(MM_TRAIN_DIRS examples)
+foreach(dir materials data/corpus_prepped)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir})
+    list(APPEND MM_TRAIN_DIRS ${dir})
+  endif()
+endforeach()
+set(MM_TRAIN_SPLIT "")
+if(EXISTS ${CMAKE_SOURCE_DIR}/materials/split.yaml)
+  set(MM_TRAIN_SPLIT --exclude-split materials/split.yaml)
+endif()
+file(GLOB_RECURSE MM_TRAIN_INPUTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.yaml
+     ${CMAKE_SOURCE_DIR}/materials/*.yaml ${CMAKE_SOURCE_DIR}/data/corpus_prepped/*.yaml)
+add_custom_command(
+  OUTPUT ${MM_DEFAULT_MODEL}
+  COMMAND multimat train ${MM_TRAIN_DIRS} ${MM_TRAIN_SPLIT} -o ${MM_DEFAULT_MODEL} --quiet
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  DEPENDS multimat ${MM_TRAIN_INPUTS}
+  COMMENT "Training the default embedded model")
+add_custom_target(default_model ALL DEPENDS ${MM_DEFAULT_MODEL})
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/models/embedded.cpp PROPERTIES
+  COMPILE_DEFINITIONS "MM_DEFAULT_MODEL_PATH=\"${MM_DEFAULT_MODEL}\"")
+
 if(MM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(TARGET test_models)
+    add_dependencies(test_models default_model)
+  endif()
 endif()
 if(MM_BUILD_BENCH)
   add_subdirectory(bench)
