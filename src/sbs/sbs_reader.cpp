@@ -1086,6 +1086,19 @@ class Reader {
     } else {
       fail(where, "compImplementation", "unknown implementation <" + kind + ">");
     }
+    if (def && def->kind == NodeKind::Library && !fits(*def, cn, out_names, impl)) {
+      // Another version of the graph (same identifier, another package or interface) may fit:
+      // entries of the instance's own package first.
+      const NodeDef* alt = nullptr;
+      for (int pass = 0; pass < 2 && !alt; ++pass)
+        for (const auto& n : cat_.nodes())
+          if (n.get() != def && n->kind == NodeKind::Library && n->sbs_graph == graph_path &&
+              (n->sbs_package == dep_path) == (pass == 0) && fits(*n, cn, out_names, impl)) {
+            alt = n.get();
+            break;
+          }
+      if (alt) def = alt;
+    }
     if (def && !fits(*def, cn, out_names, impl)) {
       note(where, "'" + custom_name + "' does not match catalog type '" + def->name +
                       "' (slots, outputs or parameters differ); kept with the file's interface");
