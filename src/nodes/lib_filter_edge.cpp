@@ -1,7 +1,9 @@
 // Library filters on masks and shapes: Edge Detect, Glow, Shadows, Bevel, Emboss with Gloss,
 // Shape Glow and Shape Drop Shadow. Distances come from the wrapping exact Euclidean distance
 // transform, soft halos from Blur HQ; everything wraps around the borders.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
@@ -38,9 +40,56 @@ Image shrink(const Image& m, double r, ThreadPool& pool) {
   return out;
 }
 
-// Edge Detect (library_nodes.md §5): |x - blur(x)| over a one-pixel box, Levels to 0.05, a
-// threshold between 0.002 and (tolerance + 0.2) x 0.01, grown by edge_width - 1 and rounded by
-// a closing of ceil(edge_roundness) (pixels at 256 px); optionally inverted.
+// Local contrast of a gray image: max - min over the (2r + 1)² square around each pixel,
+// separable (a row pass then a column pass of running extremes), wrapping.
+Image local_contrast(const Image& in, int r, ThreadPool& pool) {
+  const int w = in.width(), h = in.height();
+  Image hi = Image::uninitialized(w, h, 1), lo = Image::uninitialized(w, h, 1);
+  parallel_rows(pool, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* s = in.row(y);
+      float* a = hi.row(y);
+      float* b = lo.row(y);
+      for (int x = 0; x < w; ++x) {
+        float mx = s[x], mn = s[x];
+        for (int k = 1; k <= r; ++k) {
+          const float l = s[wrap_index(x - k, w)], rr = s[wrap_index(x + k, w)];
+          mx = std::max(mx, std::max(l, rr));
+          mn = std::min(mn, std::min(l, rr));
+        }
+        a[x] = mx;
+        b[x] = mn;
+      }
+    }
+  });
+  Image out = Image::uninitialized(w, h, 1);
+  parallel_rows(pool, h, [&](int y0, int y1) {
+    std::vector<float> mn(static_cast<size_t>(w));
+    for (int y = y0; y < y1; ++y) {
+      float* mx = out.row(y);
+      std::copy(hi.row(y), hi.row(y) + w, mx);
+      std::copy(lo.row(y), lo.row(y) + w, mn.begin());
+      for (int k = -r; k <= r; ++k) {
+        if (k == 0) continue;
+        const float* a = hi.row(wrap_index(y + k, h));
+        const float* b = lo.row(wrap_index(y + k, h));
+        for (int x = 0; x < w; ++x) {
+          mx[x] = std::max(mx[x], a[x]);
+          mn[x] = std::min(mn[x], b[x]);
+        }
+      }
+      for (int x = 0; x < w; ++x) mx[x] -= mn[x];
+    }
+  });
+  return out;
+}
+
+// Edge Detect: an edge is a strong contrast step. The local contrast (max - min over a square
+// of half-width one pixel of a 256 px image, at least one pixel) is ramped from
+// 0.15 + 0.7 x tolerance to 0.1 above, so a hard step (contrast near 1) gives a full-white
+// line centred on it while a soft gradient (less than about 0.075 per pixel at 256 px) gives
+// none; then grown by edge_width - 1 and rounded by a closing of ceil(edge_roundness) (pixels
+// at 256 px); optionally inverted.
 void edge_detect(NodeContext& c) {
   Image zero;
   const Image& in = libf::input_or_black(c, 0, zero, 1);
@@ -49,17 +98,14 @@ void edge_detect(NodeContext& c) {
   const float tol = finite_param(c, "tolerance");
   if (width < 0.f) c.fail("params.edge_width", "edge_width must be >= 0");
   if (round < 0.f) c.fail("params.edge_roundness", "edge_roundness must be >= 0");
-  const Image bl = libf::box_blur(in, std::max(1.0, px(c)), c.pool);
-  const float lo = 0.002f, hi = (tol + 0.2f) * 0.01f;
-  Image m = Image::uninitialized(c.width, c.height, 1);
-  for (size_t i = 0; i < m.size(); ++i) {
-    const float e = clamp01(std::abs(in.data()[i] - bl.data()[i]) / 0.05f);
-    m.data()[i] = hi > lo ? clamp01((e - lo) / (hi - lo)) : (e > lo ? 1.f : 0.f);
-  }
+  const int r = std::max(1, static_cast<int>(std::lround(px(c))));
+  Image m = local_contrast(in, r, c.pool);
+  const float lo = 0.15f + 0.7f * clamp01(tol), hi = lo + 0.1f;
+  for (size_t i = 0; i < m.size(); ++i) m.data()[i] = clamp01((m.data()[i] - lo) / (hi - lo));
   const double grow_px = std::max(0.0, (width - 1.0) * px(c));
   if (grow_px > 0.0) m = grow(m, grow_px, c.pool);
-  const double r = std::ceil(round) * px(c);
-  if (r > 0.0) m = shrink(grow(m, r, c.pool), r, c.pool);
+  const double rr = std::ceil(round) * px(c);
+  if (rr > 0.0) m = shrink(grow(m, rr, c.pool), rr, c.pool);
   if (c.b("invert"))
     for (size_t i = 0; i < m.size(); ++i) m.data()[i] = 1.f - m.data()[i];
   c.set_output(0, std::make_shared<Image>(std::move(m)));
