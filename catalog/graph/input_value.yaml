@@ -14,6 +14,6 @@ note: >-
   graph parameter's; the node itself carries only its identifier.
 inputs: []
 outputs:
-  - {name: output, type: color}
+  - {name: output, type: color, value: true}
 params:
   - {name: identifier, type: string, default: "", doc: "Identifier of the exposed graph parameter whose value the node outputs"}

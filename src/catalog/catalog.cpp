@@ -312,6 +312,9 @@ struct Loader {
         port.type = *t;
       port.primary = e["primary"] && e["primary"].as<bool>();
       port.required = e["required"] && e["required"].as<bool>();
+      port.value = e["value"] && e["value"].as<bool>();
+      if (port.value && field != "outputs")
+        error(field + "." + port.name, "'value' marks outputs only", e);
       if (e["doc"]) port.doc = e["doc"].as<std::string>();
       parse_aliases(e, port.aliases, field + "." + port.name);
       if (port.type == PortType::Any && field == "outputs")
@@ -526,6 +529,7 @@ std::string catalog_to_json(const Catalog& c) {
         nlohmann::json pj{{"name", p.name}, {"type", port_type_name(p.type)}};
         if (p.primary) pj["primary"] = true;
         if (p.required) pj["required"] = true;
+        if (p.value) pj["value"] = true;
         if (!p.doc.empty()) pj["doc"] = p.doc;
         if (!p.aliases.empty()) pj["aliases"] = p.aliases;
         a.push_back(pj);

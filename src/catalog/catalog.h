@@ -35,6 +35,9 @@ struct PortDef {
   PortType type = PortType::Variant;
   bool primary = false;   // decides size inheritance ("relative to input")
   bool required = false;  // validation fails when unconnected
+  // Output only: carries a value (a 1x1 image of its components) for value connections, not an
+  // image: exempt from the 8/16-bit clamp and from gray/colour mode inference.
+  bool value = false;
   std::string doc;
   // Former names (older packages of a library graph); readers map them to `name`.
   std::vector<std::string> aliases;

@@ -130,6 +130,7 @@ int render_graph(const CliOptions& o, const cli::LoadedGraph& loaded, const fs::
   }
 
   eo.load_resource = cli::make_resource_loader(graph_path, loaded.package);
+  eo.functions = &loaded.package.functions;
   eo.resource_dir = graph_path.has_parent_path() ? graph_path.parent_path().string() : ".";
 
   std::unique_ptr<ThreadPool> pool;

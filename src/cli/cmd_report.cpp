@@ -39,6 +39,7 @@ int run_report(const CliOptions& o) {
   const int size = o.size.value_or(512);
   eo.size_log2 = Int2{cli::log2_ceil(size), cli::log2_ceil(size)};
   eo.load_resource = cli::make_resource_loader(graph_path, loaded.package);
+  eo.functions = &loaded.package.functions;
   eo.resource_dir = graph_path.has_parent_path() ? graph_path.parent_path().string() : ".";
   cli::progress(show, "evaluating " + file + " (" + std::to_string(g.nodes.size()) + " nodes)");
   Engine engine(cat);

@@ -34,6 +34,7 @@ int run_viz(const CliOptions& o) {
     const int size = o.size.value_or(256);
     eo.size_log2 = Int2{cli::log2_ceil(size), cli::log2_ceil(size)};
     eo.load_resource = cli::make_resource_loader(graph_path, loaded.package);
+    eo.functions = &loaded.package.functions;
     eo.resource_dir = graph_path.has_parent_path() ? graph_path.parent_path().string() : ".";
     Engine engine(cat);
     result = engine.evaluate(g, eo);

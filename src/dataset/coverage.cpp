@@ -132,7 +132,8 @@ bool deserialize(const std::string& text, Outcome& o) {
   return end;
 }
 
-Outcome evaluate_here(const Graph& g, const CoverageOptions& opts) {
+Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
+                      const std::vector<FunctionDef>* functions) {
   Outcome o;
   const Catalog& cat = Catalog::builtin();
   ThreadPool pool(opts.threads);
@@ -140,6 +141,7 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts) {
   eo.size_log2 = Int2{opts.size_log2, opts.size_log2};
   eo.memory_budget = opts.memory_budget;
   eo.pool = &pool;
+  eo.functions = functions;  // the package's own function graphs
   eo.load_resource = [](const std::string& path) -> ImagePtr {
     throw UserError("", "", "resource '" + path + "' is not loaded by the coverage run");
   };
@@ -189,21 +191,22 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts) {
 // Runs evaluate_here in a child process: a time limit that can interrupt any node, and a crash
 // or an exhausted machine stays a row of the table. The parent never starts a thread pool, so
 // forking is safe.
-Outcome evaluate_isolated(const Graph& g, const CoverageOptions& opts) {
+Outcome evaluate_isolated(const Graph& g, const CoverageOptions& opts,
+                          const std::vector<FunctionDef>* functions) {
   int fds[2];
-  if (pipe(fds) != 0) return evaluate_here(g, opts);
+  if (pipe(fds) != 0) return evaluate_here(g, opts, functions);
   std::fflush(nullptr);
   pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
     close(fds[1]);
-    return evaluate_here(g, opts);
+    return evaluate_here(g, opts, functions);
   }
   if (pid == 0) {
     close(fds[0]);
     std::string text;
     try {
-      text = serialize(evaluate_here(g, opts));
+      text = serialize(evaluate_here(g, opts, functions));
     } catch (const std::exception& e) {
       Outcome o;
       o.reason = std::string("internal error: ") + e.what();
@@ -359,6 +362,7 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
   struct Job {
     std::string file;
     const Graph* graph = nullptr;
+    const std::vector<FunctionDef>* functions = nullptr;
     Graph prepared;
     bool prepped = false;
   };
@@ -383,6 +387,7 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
         Job j;
         j.file = f.shown;
         j.prepared = std::move(pr.graph);
+        j.functions = &pp->package->functions;
         j.prepped = true;
         jobs.push_back(std::move(j));
       } else {
@@ -398,6 +403,7 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
         Job j;
         j.file = f.shown;
         j.graph = &g;
+        j.functions = &pp->package->functions;
         jobs.push_back(std::move(j));
       }
     }
@@ -408,7 +414,7 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
     if (opts.progress)
       opts.progress(std::to_string(++k) + "/" + std::to_string(jobs.size()) + " " +
                     (j.prepped ? "prepped " : "as read ") + j.file + ": " + g.name);
-    Outcome o = evaluate_isolated(g, opts);
+    Outcome o = evaluate_isolated(g, opts, j.functions);
     (j.prepped ? report.prepped : report.raw).push_back(row_of(j.file, g, j.prepped, o));
   }
   auto by_name = [](const CoverageRow& a, const CoverageRow& b) {

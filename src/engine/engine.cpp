@@ -58,6 +58,41 @@ void hash_value(Hasher& h, const Value& v) {
       v);
 }
 
+void hash_function(Hasher& h, const FunctionGraph& fn) {
+  h.add_u64(fn.nodes.size()).add_i64(fn.root);
+  for (const FnNode& f : fn.nodes) {
+    h.add_string(f.op).add_u64(static_cast<uint64_t>(f.type));
+    for (const auto& [slot, src] : f.inputs) h.add_string(slot).add_i64(src);
+    for (const auto& [key, v] : f.data) {
+      h.add_string(key);
+      hash_value(h, v);
+    }
+  }
+}
+
+// The package functions are part of the identity of every node whose functions may call them.
+uint64_t hash_package_functions(const std::vector<FunctionDef>* fns) {
+  if (!fns || fns->empty()) return 0;
+  Hasher h;
+  h.add_u64(fns->size());
+  for (const FunctionDef& f : *fns) {
+    h.add_string(f.identifier).add_u64(static_cast<uint64_t>(f.type)).add_u64(f.inputs.size());
+    for (const GraphParam& in : f.inputs) {
+      h.add_string(in.id).add_u64(static_cast<uint64_t>(in.type));
+      hash_value(h, in.default_value);
+    }
+    hash_function(h, f.body);
+  }
+  return h.value();
+}
+
+bool uses_functions(const Node& n) {
+  if (n.fxmap) return true;
+  for (const auto& [name, p] : n.params)
+    if (p.function) return true;
+  return false;
+}
+
 // The FX-map tree of an fxmaps node is part of its identity: its structure, constants and
 // functions, and (as the functions may read them) the exposed parameter values.
 void hash_fxmap(Hasher& h, const FxMap& fx, const Graph& g, const EvalOptions& opts) {
@@ -72,16 +107,8 @@ void hash_fxmap(Hasher& h, const FxMap& fx, const Graph& g, const EvalOptions& o
     }
     h.add_u64(n.dynamic.size());
     for (const auto& [name, fn] : n.dynamic) {
-      h.add_string(name).add_u64(fn ? fn->nodes.size() : 0).add_i64(fn ? fn->root : -2);
-      if (!fn) continue;
-      for (const FnNode& f : fn->nodes) {
-        h.add_string(f.op).add_u64(static_cast<uint64_t>(f.type));
-        for (const auto& [slot, src] : f.inputs) h.add_string(slot).add_i64(src);
-        for (const auto& [key, v] : f.data) {
-          h.add_string(key);
-          hash_value(h, v);
-        }
-      }
+      h.add_string(name).add_u64(fn ? 1 : 0);
+      if (fn) hash_function(h, *fn);
     }
   }
   for (const GraphParam& gp : g.params) {
@@ -350,6 +377,7 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
   std::vector<Plan> plans(n);
   uint64_t estimated = 0;
   DynamicContext dctx{g, opts, parent, opts.seed};
+  const uint64_t functions_hash = hash_package_functions(opts.functions);
 
   for (int i : *order) {
     if (!needed[i]) continue;
@@ -413,8 +441,9 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     for (const auto& u : undefined)
       res.diagnostics.push_back(node_diag(g, node, "params",
                                           "variable '" + u +
-                                              "' is defined nowhere (no exposed parameter or "
-                                              "value input of that name); it reads as 0",
+                                              "' is defined nowhere (no exposed parameter, value "
+                                              "input, function input or earlier set of that "
+                                              "name); it reads as 0",
                                           Severity::Warning));
     if (!params_ok) continue;
     auto inherit_of = [&](const char* name) {
@@ -485,6 +514,7 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     if (node.custom_def) h.add_string(def.sbs_package);
     for (const auto& v : p.params) hash_value(h, v);
     if (node.fxmap) hash_fxmap(h, *node.fxmap, g, opts);
+    if (uses_functions(node)) h.add_u64(functions_hash);
     for (size_t k = 0; k < def.inputs.size(); ++k) {
       int src = p.input_src[k];
       h.add_u64(src < 0 ? 0 : res.nodes[src].hash ^ mix64(p.input_out[k] + 1));
@@ -628,9 +658,8 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
           internal_fail(
               ("node '" + def.name + "' produced no image for output " + std::to_string(k)).c_str(),
               __FILE__, __LINE__);
-        // A value input carries a parameter's value, not an image: no 8/16-bit range.
-        if (p.format <= 1 && def.name != "input_value")
-          ctx.outputs[k] = clamped(ctx.outputs[k], pool);
+        // A value output carries a value, not an image: no 8/16-bit range.
+        if (p.format <= 1 && !def.outputs[k].value) ctx.outputs[k] = clamped(ctx.outputs[k], pool);
       }
     } catch (const UserError& e) {
       Diagnostic d = e.diagnostic();

@@ -40,6 +40,10 @@ struct EvalOptions {
   ThreadPool* pool = nullptr;           // null: ThreadPool::global()
   // Only evaluate what these node ids need (empty: every node).
   std::vector<std::string> targets;
+  // Function graphs of the package the graph comes from (<function>), callable by `instance`
+  // in every function of the graph (dynamic parameters, pixel/value processors, FX-maps); a
+  // package function shadows a library function of the same name. Null: library functions only.
+  const std::vector<FunctionDef>* functions = nullptr;
 };
 
 struct NodeResult {

@@ -86,6 +86,7 @@ Value resolve_dynamic_param(const FunctionGraph& fn, ValueType type, const Dynam
   FnEnv env;
   env.lookup = builtin_lookup(ctx.size_log2, 3, ctx.seed, params);
   env.seed = ctx.seed;
+  env.functions = ctx.options.functions;
   env.undefined_vars = ctx.warnings;
   FnProgram p = compile_function(fn, env);
   Value v = p.evaluate_once();

@@ -210,15 +210,7 @@ class Compiler {
     FnTyping typing = typecheck_function(g, env_.functions);
     std::vector<CVal> memo(g.nodes.size());
     for (int i : typing.order) {
-      try {
-        memo[i] = node(g, i, typing, memo, frame, depth);
-      } catch (const UserError& e) {
-        if (depth == 0) throw;
-        // Errors inside an inlined function say where the call came from.
-        Diagnostic d = e.diagnostic();
-        d.message = "in function body: " + d.message;
-        throw UserError(d);
-      }
+      memo[i] = node(g, i, typing, memo, frame, depth);
     }
     return memo[g.root];
   }
@@ -675,13 +667,11 @@ class Compiler {
       }
     if (!name.empty() && name[0] == '$')
       fail(g, i, "built-in variable '" + name + "' is not available here");
-    if (env_.undefined_vars) {
-      env_.undefined_vars->push_back(name);
-      return constant(zero_value(want));
-    }
-    fail(g, i,
-         "unknown variable '" + name +
-             "' (not an exposed parameter, a function input or a variable set before)");
+    // One rule for every kind of function: a variable nobody defines (typically a graph
+    // parameter deleted after the function was written) reads as the zero of its type, as in
+    // Designer, which reports it on its console and computes on; the caller warns.
+    if (env_.undefined_vars) env_.undefined_vars->push_back(name);
+    return constant(zero_value(want));
   }
 
   CVal instance(const FunctionGraph& g, int i, const FnTyping& t, const std::vector<CVal>& memo,
@@ -696,10 +686,16 @@ class Compiler {
     if (env_.functions)
       for (const FunctionDef& f : *env_.functions)
         if (f.identifier == name) {
+          // A call of a function that is being inlined is a cycle (a function graph cannot
+          // recurse: there is no loop construct to stop it); name the whole chain.
+          if (std::find(calls_.begin(), calls_.end(), name) != calls_.end()) {
+            std::string chain;
+            for (auto it = std::find(calls_.begin(), calls_.end(), name); it != calls_.end(); ++it)
+              chain += "'" + *it + "' -> ";
+            fail(g, i, "package functions call each other in a cycle: " + chain + "'" + name + "'");
+          }
           if (depth + 1 > kFnMaxInstanceDepth)
-            fail(g, i,
-                 "function calls nest deeper than " + std::to_string(kFnMaxInstanceDepth) +
-                     " (does '" + name + "' call itself?)");
+            fail(g, i, "function calls nest deeper than " + std::to_string(kFnMaxInstanceDepth));
           Frame callee;
           for (const GraphParam& q : f.inputs) {
             if (n.inputs.count(q.id)) {
@@ -709,7 +705,18 @@ class Compiler {
               callee.vars[q.id] = constant(v ? *v : zero_value(q.type));
             }
           }
-          CVal r = graph(f.body, callee, depth + 1);
+          calls_.push_back(name);
+          CVal r;
+          try {
+            r = graph(f.body, callee, depth + 1);
+          } catch (const UserError& e) {
+            // Errors inside an inlined function say which function and which call.
+            Diagnostic d = e.diagnostic();
+            d.message = "function node " + std::to_string(i) + " (instance) calls '" + name +
+                        "': " + d.message;
+            throw UserError(d);
+          }
+          calls_.pop_back();
           if (r.type != n.type && !n.data.count(kFnRawTypeKey))
             fail(g, i,
                  "function '" + name + "' returns " + std::string(type_name(r.type)) +
@@ -725,6 +732,7 @@ class Compiler {
   std::map<int32_t, int> iconst_index_;
   int nftemp_ = 0, nitemp_ = 0;
   uint64_t rand_sites_ = 0;
+  std::vector<std::string> calls_;  // package functions being inlined, outermost first
 
  public:
   // Removes instructions whose results are unused and renumbers temporaries after constants.
@@ -1083,6 +1091,12 @@ Value FnProgram::evaluate_once(uint64_t key) const {
   b.keys = &key;
   run(b, s);
   return lane_value(s, 0);
+}
+
+std::string undefined_variable_warning(const std::string& name) {
+  return "variable '" + name +
+         "' is defined nowhere (no exposed parameter, value input, function input or earlier "
+         "set of that name); it reads as 0";
 }
 
 }  // namespace mm

@@ -35,9 +35,10 @@ struct FnEnv {
   // Package functions callable by `instance` (null: library functions only).
   const std::vector<FunctionDef>* functions = nullptr;
   uint64_t seed = 0;  // random stream of `rand`
-  // When set, a get_* of a variable nobody defines reads the zero of its type (Designer's
-  // behaviour for a function left reading a deleted parameter) and its name is appended here;
-  // otherwise it is an error.
+  // A get_* of a variable nobody defines (no set before it, no function input, lane variable or
+  // lookup value) reads the zero of its type, Designer's behaviour for a function left reading
+  // a deleted parameter; its name is appended here (when set) for the caller to warn. A
+  // $-built-in the context does not provide stays an error.
   std::vector<std::string>* undefined_vars = nullptr;
 };
 
@@ -103,5 +104,8 @@ class FnProgram {
 
 // Type-checks and compiles; throws UserError naming the function node and slot.
 FnProgram compile_function(const FunctionGraph& g, const FnEnv& env);
+
+// The warning for a variable read as 0 because nothing defines it (FnEnv::undefined_vars).
+std::string undefined_variable_warning(const std::string& name);
 
 }  // namespace mm

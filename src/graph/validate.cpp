@@ -42,6 +42,9 @@ struct Checker {
     if (!def) return std::nullopt;
     int oi = c.output.empty() ? 0 : def->output_index(c.output);
     if (oi < 0 || oi >= static_cast<int>(outs.size())) return std::nullopt;
+    // A value output carries a value, not an image: any port reads it (a gray one through the
+    // mean of its components) and it does not decide a variant node's mode.
+    if (oi < static_cast<int>(def->outputs.size()) && def->outputs[oi].value) return std::nullopt;
     return outs[oi];
   }
 

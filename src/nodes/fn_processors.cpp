@@ -1,5 +1,6 @@
 // Pixel processor and value processor: atomic nodes running a function graph per pixel or once.
 #include <algorithm>
+#include <set>
 
 #include "engine/engine.h"
 #include "engine/node_context.h"
@@ -26,9 +27,15 @@ FnProgram compile_node_function(NodeContext& c, const char* param, bool per_pixe
                               exposed_param_lookup(nullptr, &c.options.params));
   if (per_pixel) env.lane_vars = {{"$pos", ValueType::Float2}};
   env.images = c.inputs;
+  env.functions = c.options.functions;
   env.seed = c.seed;
+  std::vector<std::string> undefined;
+  env.undefined_vars = &undefined;
   try {
-    return compile_function(g, env);
+    FnProgram p = compile_function(g, env);
+    for (const std::string& u : std::set<std::string>(undefined.begin(), undefined.end()))
+      c.warn(std::string("params.") + param, undefined_variable_warning(u));
+    return p;
   } catch (const UserError& e) {
     c.fail(std::string("params.") + param, e.diagnostic().message);
   }

@@ -343,7 +343,10 @@ class FxMapRun {
                      {"$depthpow2", ValueType::Float},
                      {"$number", ValueType::Float}};
     for (int k = 1; k < int(c_.inputs.size()); ++k) env.images.push_back(c_.inputs[k]);
+    env.functions = c_.options.functions;
     std::set<std::string> ignored;
+    std::vector<std::string> undefined;
+    env.undefined_vars = &undefined;
     for (int i = 0; i < n; ++i) {
       if (state_[i] != 2) continue;  // not reachable from the root: never evaluated
       const FxNode& src = fx.nodes[i];
@@ -379,11 +382,14 @@ class FxMapRun {
         // A separate random stream per node and parameter.
         env.seed = mix64(uint64_t(c_.seed) ^ mix64(uint64_t(i) * kSlotCount + uint64_t(s) + 1));
         FnProgram prog;
+        undefined.clear();
         try {
           prog = compile_function(*fn, env);
         } catch (const UserError& e) {
           c_.fail(field(i, name), e.diagnostic().message);
         }
+        for (const std::string& u : std::set<std::string>(undefined.begin(), undefined.end()))
+          c_.warn(field(i, name), undefined_variable_warning(u));
         if (prog.components() == 0 || prog.components() > 4)
           c_.fail(field(i, name), "function returns " + std::string(type_name(prog.type())) +
                                       "; expected a number or vector");

@@ -63,6 +63,10 @@ TEST(InputValue, OutputsTheDefaultInItsDeclaredType) {
   ASSERT_TRUE(r.ok()) << errors(r);
   EXPECT_EQ(value_of(r, g, "iv"), (std::array<float, 4>{0.25f, 0.25f, 0.25f, 1.f}));
   EXPECT_EQ(value_of(r, g, "iv3"), (std::array<float, 4>{0.1f, 0.2f, 0.3f, 1.f}));
+  // 3 and -4 survive the graph's 8-bit format: the catalog marks the output as a value output,
+  // which the engine does not clamp (no special case by node name).
+  EXPECT_TRUE(Catalog::builtin().find("input_value")->outputs.at(0).value);
+  EXPECT_FALSE(Catalog::builtin().find("uniform")->outputs.at(0).value);
   EXPECT_EQ(value_of(r, g, "ivn"), (std::array<float, 4>{3.f, -4.f, 0.f, 1.f}));
   EXPECT_EQ(value_of(r, g, "ivb"), (std::array<float, 4>{1.f, 1.f, 1.f, 1.f}));
   ImagePtr u = r.image(g, "u");

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "core/diagnostic.h"
 #include "fn/fn_dynamic.h"
@@ -64,6 +65,10 @@ TEST(FnCorpus, EveryFunctionRoundTripsTypeChecksAndCompiles) {
   }
   ASSERT_GT(all.size(), 200u);
   int round_trip = 0, typed = 0, compiled = 0;
+  // Functions reading a variable nothing defines (read as 0): a graph parameter that is not
+  // declared, apart from `#name` value inputs (defined by a connection at execution).
+  int reading_undefined = 0;
+  std::set<std::string> undefined_names;
   std::map<std::string, int> type_errors, compile_errors;
   std::map<std::string, std::string> examples;
   for (const Found& f : all) {
@@ -94,10 +99,19 @@ TEST(FnCorpus, EveryFunctionRoundTripsTypeChecksAndCompiles) {
       };
     }
     env.lookup = builtin_lookup({9, 9}, 3, 0, params);
+    std::vector<std::string> undefined;
+    env.undefined_vars = &undefined;
     try {
       FunctionGraph body = *f.fn;
       compile_function(body, env);
       ++compiled;
+      bool plain = false;
+      for (const std::string& u : undefined)
+        if (u.empty() || u[0] != '#') {
+          plain = true;
+          undefined_names.insert(u);
+        }
+      reading_undefined += plain;
     } catch (const UserError& e) {
       std::string m = e.diagnostic().message;
       std::string key = m.substr(m.find(':') + 2).substr(0, 40);
@@ -111,7 +125,8 @@ TEST(FnCorpus, EveryFunctionRoundTripsTypeChecksAndCompiles) {
   for (const auto& [k, c] : compile_errors)
     report += "compile " + std::to_string(c) + "x " + examples["c " + k] + "\n";
   std::cout << all.size() << " functions, " << round_trip << " round trips, " << typed
-            << " type-checked, " << compiled << " compiled\n"
+            << " type-checked, " << compiled << " compiled, " << reading_undefined
+            << " read undefined variables (" << undefined_names.size() << " names)\n"
             << report;
   EXPECT_EQ(round_trip, int(all.size()));
   // What is left: 5 library functions multimat does not implement (HSVtoRGB, RGBtoHSV, clamp,
@@ -119,6 +134,9 @@ TEST(FnCorpus, EveryFunctionRoundTripsTypeChecksAndCompiles) {
   // parameters a graph never declares. Raise these bounds as support grows.
   EXPECT_GE(typed, 635);
   EXPECT_GE(compiled, 580);
+  // Real graphs do read variables nothing defines (parameters deleted after the function was
+  // written): the reason they read as 0 rather than fail.
+  EXPECT_GT(reading_undefined, 0);
 }
 
 }  // namespace

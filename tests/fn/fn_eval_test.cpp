@@ -296,15 +296,35 @@ TEST(FnEval, InstancesInlinePackageFunctions) {
   EXPECT_EQ(ev("instance:float(a=3.0, k=4.0; 'pkg:///f/scale_add')", env), Value(12.5f));
   EXPECT_EQ(ev("instance:float(a=3.0; 'pkg:///f/scale_add')", env), Value(30.5f));  // default k
   EXPECT_EQ(ev("instance:float(a=3.0; 'pkg:///f/twice?dependency=1')", env), Value(6.5f));
-  // Caller variables are not visible inside the callee.
-  fns[1].body = parse_function("get_float1('outer')");
-  EXPECT_NE(error_of("sequence(set(1.0; 'outer'), instance:float(; 'pkg:///f/twice'))", env)
-                .find("unknown variable 'outer'"),
-            std::string::npos);
-  // Recursion is cut off with a clear error.
+  // Caller variables are not visible inside the callee: there it is undefined (reads 0).
+  fns[1].body = parse_function("add(get_float1('outer'), 2.0)");
+  std::vector<std::string> undefined;
+  env.undefined_vars = &undefined;
+  EXPECT_EQ(ev("sequence(set(1.0; 'outer'), instance:float(; 'pkg:///f/twice'))", env), Value(2.f));
+  EXPECT_EQ(undefined, std::vector<std::string>{"outer"});
+  env.undefined_vars = nullptr;
+  // Recursion, direct or through another function, is a cycle named in full.
   fns[1].body = parse_function("instance:float(a=get_float1('a'); 'pkg:///f/twice')");
-  EXPECT_NE(error_of("instance:float(a=1.0; 'pkg:///f/twice')", env).find("nest deeper"),
+  EXPECT_NE(error_of("instance:float(a=1.0; 'pkg:///f/twice')", env)
+                .find("call each other in a cycle: 'twice' -> 'twice'"),
             std::string::npos);
+  fns[0].body = parse_function("instance:float(a=get_float1('a'); 'pkg:///f/twice')");
+  fns[1].body = parse_function("instance:float(a=get_float1('a'); 'pkg:///f/scale_add')");
+  const std::string cycle = error_of("add(instance:float(a=1.0; 'pkg:///f/twice'), 1.0)", env);
+  EXPECT_NE(cycle.find("cycle: 'twice' -> 'scale_add' -> 'twice'"), std::string::npos) << cycle;
+  EXPECT_NE(cycle.find("calls 'twice'"), std::string::npos) << cycle;
+  // A chain deeper than the nesting limit without a cycle is refused too.
+  std::vector<FunctionDef> chain(kFnMaxInstanceDepth + 2);
+  for (size_t k = 0; k < chain.size(); ++k) {
+    chain[k].identifier = "c" + std::to_string(k);
+    chain[k].body = parse_function(k + 1 < chain.size()
+                                       ? "instance:float(; 'pkg:///c" + std::to_string(k + 1) + "')"
+                                       : std::string("1.0"));
+  }
+  env.functions = &chain;
+  EXPECT_NE(error_of("instance:float(; 'pkg:///c0')", env).find("nest deeper"), std::string::npos);
+  env.functions = &fns;
+  fns[0].body = parse_function("add(mul(get_float1('a'), get_float1('k')), 0.5)");
   EXPECT_NE(error_of("instance:float(b=1.0; 'pkg:///f/scale_add')", env).find("no input 'b'"),
             std::string::npos);
   EXPECT_NE(
@@ -420,8 +440,6 @@ TEST(FnEval, ClearErrors) {
             "function node 3 (ifelse), slot 'condition': expected bool, got float");
   EXPECT_NE(error_of("sin(3)").find("slot 'a': expected a float type, got int"), std::string::npos);
   EXPECT_NE(error_of("frobnicate:float(a=1.0)").find("unknown opcode 'frobnicate'"),
-            std::string::npos);
-  EXPECT_NE(error_of("get_float1('missing')").find("unknown variable 'missing'"),
             std::string::npos);
   EXPECT_NE(error_of("get_float2('$pos')").find("'$pos' is not available"), std::string::npos);
   EXPECT_NE(error_of("swizzle1([1.0, 2.0]; 3)").find("component index 3"), std::string::npos);

@@ -124,17 +124,32 @@ TEST(FnLibrary, WrongOperandTypeIsAnError) {
   }
 }
 
-TEST(FnUndefinedVariable, ErrorUnlessReadAsZero) {
+TEST(FnUndefinedVariable, ReadsTheZeroOfItsTypeAndIsReported) {
+  // The same rule with or without a collector of names (the collector only feeds warnings).
   const std::string text = "sub(1.0, get_float1('cracks'))";
-  EXPECT_THROW(ev(text), UserError);
+  EXPECT_EQ(ev(text), Value(1.f));
   std::vector<std::string> undefined;
   FnEnv env;
   env.undefined_vars = &undefined;
   EXPECT_EQ(ev(text, env), Value(1.f));
   ASSERT_EQ(undefined.size(), 1u);
   EXPECT_EQ(undefined[0], "cracks");
-  // Built-ins are never silently zero.
+  // Every type reads its own zero.
+  EXPECT_EQ(ev("get_float3('a')", env), Value(Float3{0, 0, 0}));
+  EXPECT_EQ(ev("get_integer2('b')", env), Value(Int2{0, 0}));
+  EXPECT_EQ(ev("get_bool('c')", env), Value(false));
+  // A variable set later than the read is not defined at the read.
+  EXPECT_EQ(ev("sequence(get_float1('late'), set(4.0; 'late'))", env), Value(4.f));
+  EXPECT_EQ(ev("add(get_float1('late'), sequence(set(4.0; 'late'), 1.0))", env), Value(1.f));
+  // Built-ins the context does not provide are mistakes, not deleted parameters: errors.
   EXPECT_THROW(ev("get_float2('$nothere')", env), UserError);
+  EXPECT_THROW(ev("get_float2('$pos')", env), UserError);
+  // A known variable read with the wrong type is an error too.
+  env.lookup = [](std::string_view n) -> std::optional<Value> {
+    if (n == "p") return Float2{1, 2};
+    return std::nullopt;
+  };
+  EXPECT_THROW(ev("get_float1('p')", env), UserError);
 }
 
 }  // namespace mm

@@ -212,17 +212,55 @@ TEST(FnNodes, BadFunctionsFailTheNodeWithItsField) {
   g.nodes.push_back(pixel_node("unknown", "get_float1('nope')", false));
   Engine e;
   EvalResult r = e.evaluate(g, small());
-  EXPECT_EQ(r.failed, 3);
+  EXPECT_EQ(r.failed, 2);
   int seen = 0;
   for (const Diagnostic& d : r.diagnostics) {
     if (d.severity != Severity::Error) continue;
     ++seen;
     EXPECT_EQ(d.field, "params.perpixel") << d.to_string();
-    if (d.node == "typed") EXPECT_NE(d.message.find("slot 'b'"), std::string::npos);
-    if (d.node == "unknown")
-      EXPECT_NE(d.message.find("unknown variable 'nope'"), std::string::npos);
+    if (d.node == "typed") {
+      EXPECT_NE(d.message.find("slot 'b'"), std::string::npos);
+    }
+    EXPECT_NE(d.node, "unknown");
   }
-  EXPECT_EQ(seen, 3);
+  EXPECT_EQ(seen, 2);
+}
+
+// Undefined variables follow one rule in every kind of function: the zero of the read type,
+// with a warning naming the variable and the field.
+TEST(FnNodes, UndefinedVariablesReadZeroWithAWarningEverywhere) {
+  Graph g;
+  g.name = "undef";
+  // Pixel processor: 0.25 + undefined.
+  g.nodes.push_back(pixel_node("pp", "add(0.25, get_float1('gone_pp'))", false));
+  // Value processor: (undefined float3 + 0.5, 1).
+  Node vp;
+  vp.id = "vp";
+  vp.type = "valueprocessor";
+  vp.params["function"] = fn_param("vector4(add(get_float3('gone_vp'), [0.5, 0.5, 0.5]), 1.0)");
+  g.nodes.push_back(vp);
+  // Dynamic parameter of an ordinary node: a uniform colour of 0.75 - undefined.
+  Node u;
+  u.id = "u";
+  u.type = "uniform";
+  u.params["colorswitch"].value = true;
+  u.params["outputcolor"] = fn_param(
+      "vector4(vector2(sub(0.75, get_float1('gone_dyn')), 0.0), [0.0, 1.0])", Float4{0, 0, 0, 1});
+  g.nodes.push_back(u);
+  Engine e;
+  EvalResult r = e.evaluate(g, small());
+  ASSERT_TRUE(r.ok()) << to_string(r.diagnostics);
+  EXPECT_EQ(r.image(g, "pp")->at(3, 5)[0], 0.25f);
+  EXPECT_EQ(r.image(g, "vp")->at(0, 0)[0], 0.5f);
+  EXPECT_EQ(r.image(g, "u")->at(7, 1)[0], 0.75f);
+  std::map<std::string, std::string> warned;  // variable -> node
+  for (const Diagnostic& d : r.diagnostics)
+    if (d.severity == Severity::Warning && d.message.find("defined nowhere") != std::string::npos)
+      for (const char* name : {"gone_pp", "gone_vp", "gone_dyn"})
+        if (d.message.find(std::string("'") + name + "'") != std::string::npos)
+          warned[name] = d.node;
+  EXPECT_EQ(warned, (std::map<std::string, std::string>{
+                        {"gone_pp", "pp"}, {"gone_vp", "vp"}, {"gone_dyn", "u"}}));
 }
 
 }  // namespace

@@ -640,7 +640,7 @@ TEST(FxMapErrors, MalformedTrees) {
   r.fx = tree({quadrant({{"patternsize", std::string("big")}})});
   EXPECT_EQ(r.error().field, "fxmap[0].patternsize");
   FxNode bad = pattern(2, 1.f, 1.f);
-  bad.dynamic["patternrotation"] = fn("get_float1('nope')");
+  bad.dynamic["patternrotation"] = fn("get_float1('$nothere')");
   r.fx = tree({bad});
   EXPECT_EQ(r.error().field, "fxmap[0].patternrotation");
   // Missing children and an empty map are fine: they draw nothing.
@@ -689,6 +689,7 @@ TEST(FxMapCorpus, CorpusFxMapsExecute) {
   const fs::path dir = fs::path(MM_SHARED_DIR) / "corpus" / "sbs";
   if (!fs::exists(dir)) GTEST_SKIP() << "no corpus at " << dir;
   int found = 0, executed = 0, package_functions = 0, skipped = 0;
+  int calling_package_functions = 0;  // executed nodes whose functions call package functions
   std::string failures;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (entry.path().extension() != ".sbs") continue;
@@ -703,6 +704,7 @@ TEST(FxMapCorpus, CorpusFxMapsExecute) {
     for (const Graph& g : pkg.graphs) {
       EvalOptions opts;
       opts.size_log2 = Int2{8, 8};
+      opts.functions = &pkg.functions;
       for (const Node& n : g.nodes)
         if (n.fxmap && n.type == "fxmaps") opts.targets.push_back(n.id);
       if (opts.targets.empty()) continue;
@@ -720,10 +722,19 @@ TEST(FxMapCorpus, CorpusFxMapsExecute) {
         const std::string where = entry.path().filename().string() + " " + g.name + " " + id;
         if (r.nodes[i].ok) {
           ++executed;
-        } else if (own.find("unknown function") != std::string::npos &&
-                   own.find("not in the package") != std::string::npos) {
-          // Package functions (<function> of the .sbs) do not reach the engine yet: a limit of
-          // evaluation as a whole, not of the FX-map node.
+          bool calls = false;
+          for (const FxNode& fx : g.nodes[i].fxmap->nodes)
+            for (const auto& [name, fn] : fx.dynamic)
+              if (fn)
+                for (const FnNode& f : fn->nodes)
+                  if (f.op == "instance")
+                    for (const FunctionDef& d : pkg.functions)
+                      if (std::get<std::string>(f.data.at("instance")).find(d.identifier) !=
+                          std::string::npos)
+                        calls = true;
+          calling_package_functions += calls;
+        } else if (own.find("unknown function") != std::string::npos) {
+          // A function of another package (a dependency multimat does not read).
           ++package_functions;
           std::cout << "[ info ] " << where << ": " << own << "\n";
         } else if (!inputs_ok) {
@@ -736,12 +747,16 @@ TEST(FxMapCorpus, CorpusFxMapsExecute) {
     }
   }
   std::cout << "[ info ] corpus FX-maps: " << executed << " of " << found << " execute, "
-            << package_functions << " call package functions, " << skipped
+            << calling_package_functions << " of them calling package functions, "
+            << package_functions << " call unknown functions, " << skipped
             << " have failing inputs\n";
   EXPECT_GE(found, 12);
   EXPECT_TRUE(failures.empty()) << failures;
   EXPECT_EQ(executed + package_functions + skipped, found);
   EXPECT_GE(executed, 3);
+  // The six nodes of Clouds.sbs and Animated_Spots_3.sbs that call their package's sin_animated.
+  EXPECT_GE(calling_package_functions, 6);
+  EXPECT_EQ(package_functions, 0);
 }
 
 }  // namespace

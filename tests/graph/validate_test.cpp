@@ -36,6 +36,12 @@ nodes:
   doc: two outputs
   inputs: [{name: input, type: color}]
   outputs: [{name: r, type: gray}, {name: rgb, type: color}]
+- name: val
+  kind: atomic
+  filter: val
+  label: Val
+  doc: a value source (a 1x1 colour image of its components)
+  outputs: [{name: output, type: color, value: true}]
 - name: output
   kind: output
   label: Output
@@ -86,6 +92,39 @@ TEST(Validate, ValidGraphHasNoErrors) {
   auto d = validate(g, cat(), &t);
   EXPECT_FALSE(has_errors(d)) << to_string(d);
   EXPECT_EQ(t.outputs[1][0], PortType::Gray);  // follows the gray generator
+}
+
+// Value outputs carry values, not images: they neither decide nor contradict a variant node's
+// gray/colour mode, and a gray port reads them (through the mean of their components).
+TEST(Validate, ValueOutputsTakeNoPartInColourInference) {
+  Graph g;
+  g.name = "values";
+  g.nodes.push_back(node("v", "val"));
+  g.nodes.push_back(node("g1", "gen"));  // gray
+  Node f = node("f", "filt");
+  f.inputs["input1"] = {"g1", ""};
+  f.inputs["input2"] = {"v", ""};  // colour-typed value next to a gray image
+  f.inputs["mask"] = {"v", ""};    // a gray port
+  g.nodes.push_back(f);
+  Node f2 = node("f2", "filt");  // fed by the value only: its default mode
+  f2.inputs["input1"] = {"v", ""};
+  g.nodes.push_back(f2);
+  g.nodes.push_back(out("o", "f", "height"));
+  g.nodes.push_back(out("o2", "f2", "roughness"));
+  GraphTypes t;
+  auto d = validate(g, cat(), &t);
+  EXPECT_FALSE(has_errors(d)) << to_string(d);
+  EXPECT_EQ(t.mode[2], PortType::Gray);
+  EXPECT_EQ(t.outputs[2][0], PortType::Gray);
+  const NodeDef* filt = cat().find("filt");
+  ASSERT_NE(filt, nullptr);
+  EXPECT_EQ(t.mode[3], filt->variant_default);
+  // An image of the same colour type is still a mismatch.
+  Node c = node("c", "gen");
+  c.params["colorswitch"].value = true;
+  g.nodes.push_back(c);
+  g.nodes[2].inputs["input2"] = {"c", ""};
+  EXPECT_TRUE(has(validate(g, cat()), "f", "inputs.input2", "gray/color mismatch"));
 }
 
 TEST(Validate, ReportsEveryProblemAtOnce) {
