@@ -238,7 +238,6 @@ GreedyRun generate_checked(EmbeddedModel& m, uint64_t seed, Engine& engine) {
       next.nodes.push_back(n);
       ValidateOptions vo;
       vo.require_outputs = false;
-      eo.targets = {n.id};
       if (!has_errors(validate(next, Catalog::builtin(), nullptr, vo)) &&
           engine.evaluate(next, eo).ok()) {
         g = std::move(next);
