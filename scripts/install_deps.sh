@@ -10,7 +10,7 @@ packages=(
   libpng-dev zlib1g-dev libopenexr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libfreetype-dev libgraphviz-dev fonts-dejavu-core
-  libcpp-httplib-dev
+  libcpp-httplib-dev libssl-dev libbrotli-dev python3-lark
 )
 
 missing=()
