@@ -35,14 +35,16 @@ TEST(Coverage, PageShapeAndKnownRows) {
         "## Graphs kept by prep", "## All graphs, as read", "## Dropped by prep"})
     EXPECT_NE(md.find(heading), std::string::npos) << heading;
   EXPECT_NE(md.find("2 files, 2 graphs"), std::string::npos);
-  // Both graphs are kept; OutputSizeExample executes, Sandstone needs concrete_070.
-  EXPECT_NE(md.find("| kept by prep | 2 | 1 | 50.0% |"), std::string::npos) << md;
+  // OutputSizeExample is kept and executes; Sandstone needs Substance's bundled material
+  // concrete_070 (sbs://materials/...), which prep cannot inline: dropped, counted by reason.
+  EXPECT_NE(md.find("| kept by prep | 1 | 1 | 100.0% |"), std::string::npos) << md;
   EXPECT_NE(md.find("| OutputSizeExample.sbs | OutputSizeExample | 30 | yes |  |"),
             std::string::npos)
       << md;
-  size_t row = md.find("| Sandstone.sbs | Sandstone | 2 | no | missing node type: ");
+  EXPECT_NE(md.find("| dependency not inlinable | 1 |"), std::string::npos) << md;
+  // As read, it does not execute, and the material counts as a missing type.
+  size_t row = md.find("| Sandstone.sbs | Sandstone | 6 | no | ");
   ASSERT_NE(row, std::string::npos) << md;
-  EXPECT_NE(md.substr(row, md.find('\n', row) - row).find("concrete_070"), std::string::npos);
   EXPECT_NE(md.find("| sbs://materials/pbr/concrete_070.sbs/concrete_070 | 1 | 1 |"),
             std::string::npos)
       << md;
@@ -59,7 +61,7 @@ TEST(Coverage, PageShapeAndKnownRows) {
     EXPECT_EQ(bars, 6) << line;
     ++rows;
   }
-  EXPECT_EQ(rows, 2 * (1 + 2));  // two tables: header and two graphs each
+  EXPECT_EQ(rows, (1 + 1) + (1 + 2));  // header and one kept graph, header and two as read
 }
 
 TEST(Coverage, LibraryReportIsDeterministic) {
@@ -92,15 +94,16 @@ TEST(Coverage, TimeoutIsAReason) {
 
 TEST(Coverage, CommandWritesThePage) {
   if (!fs::exists(kSandstone)) GTEST_SKIP() << "corpus not found";
-  // Sandstone fails on its first node (a missing library type): quick at any size.
+  // Sandstone is dropped by prep and fails as read at validation: quick at any size.
   CliRun r = run_multimat({"coverage", "--quiet", kSandstone.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("# Corpus execution\n", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("512 x 512 px"), std::string::npos);
-  EXPECT_NE(r.out.find("| kept by prep | 1 | 0 | 0.0% |"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| Sandstone.sbs | Sandstone | 2 | no | missing node type: "),
-            std::string::npos)
+  EXPECT_NE(r.out.find("| kept by prep | 0 | 0 | - |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| all graphs, as read | 1 | 0 | 0.0% |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| Sandstone.sbs | Sandstone | 6 | no | invalid graph: "), std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("| dependency not inlinable | 1 |"), std::string::npos) << r.out;
 }
 
 TEST(Coverage, UsageErrors) {
