@@ -22,7 +22,7 @@ echo "synth_report: $N generations with the tree search" >&2
 "$MM" generate -q --mode text --num "$N" --seed 1 --size "$SIZE" -o "$WORK/tree" || true
 echo "synth_report: $N generations without the tree search" >&2
 "$MM" generate -q --mode text --num "$N" --seed 1 --size "$SIZE" --no-tree-search \
-  --time-limit 60 -o "$WORK/base" || true
+  --time-limit "${BASE_LIMIT:-20}" -o "$WORK/base" || true
 
 # Held-out materials.
 SPLIT_NOTE=""
