@@ -7,35 +7,11 @@
 #include <utility>
 #include <vector>
 
-#include "nodes/lib_test_util.h"
+#include "nodes/lib_generator_props.h"
 #include "support/golden.h"
 
-namespace mm::test::libgen {
+namespace mm::test::libgen::props {
 namespace {
-
-using Params = std::map<std::string, Value>;
-
-struct Sweep {
-  Params baseline;  // on top of the defaults (empty: the defaults)
-  Params changed;   // on top of the baseline
-};
-
-struct Spec {
-  const char* type;
-  bool random;  // uses the seed
-  bool smooth;  // continuous across pixels: the generic seam and resolution checks apply
-  std::vector<Sweep> sweeps;
-};
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
 
 const std::vector<Spec>& specs() {
   static const std::vector<Spec> s = {
@@ -182,86 +158,7 @@ const std::vector<Spec>& specs() {
   return s;
 }
 
-class LibGenerator : public ::testing::TestWithParam<size_t> {
- protected:
-  const Spec& spec() const { return specs()[GetParam()]; }
-  Image run(Params p = {}, int size_log2 = 7) const {
-    return gen(spec().type, std::move(p), size_log2);
-  }
-};
-
-TEST_P(LibGenerator, GoldenAtDefaults) {
-  Image img = run();
-  ASSERT_EQ(img.width(), 128);
-  ASSERT_EQ(img.channels(), 1);
-  expect_golden(std::string("lib/") + spec().type, img);
-}
-
-TEST_P(LibGenerator, EveryParameterChangesTheOutput) {
-  for (const Sweep& s : spec().sweeps) {
-    Params changed = s.baseline;
-    for (const auto& [k, v] : s.changed) changed[k] = v;
-    Image a = run(s.baseline), b = run(changed);
-    EXPECT_GT(mean_abs_diff(a, b), 1e-3)
-        << spec().type << ": " << s.changed.begin()->first << " does not change the output";
-  }
-}
-
-TEST_P(LibGenerator, ValuesStayInUnitRange) {
-  EXPECT_TRUE(all_in_unit_range(run()));
-  for (const Sweep& s : spec().sweeps) {
-    Params changed = s.baseline;
-    for (const auto& [k, v] : s.changed) changed[k] = v;
-    EXPECT_TRUE(all_in_unit_range(run(changed))) << spec().type << " " << s.changed.begin()->first;
-  }
-}
-
-TEST_P(LibGenerator, Seamless) {
-  if (!spec().smooth) GTEST_SKIP() << "hard-edged pattern: periodicity is tested per node";
-  Image img = run();
-  const double inside = interior_gradient(img), border = border_gradient(img);
-  EXPECT_GT(inside, 0.0);
-  // A seam would show as a border difference many times the typical neighbour difference.
-  EXPECT_LE(border, 2.0 * inside + 1e-4)
-      << spec().type << " inside " << inside << " border " << border;
-}
-
-TEST_P(LibGenerator, Seeded) {
-  Image a = run({{"randomseed", I(0)}}), a2 = run({{"randomseed", I(0)}});
-  Image b = run({{"randomseed", I(7)}});
-  EXPECT_EQ(max_abs_diff_f(a, a2), 0.f) << "same seed, different output";
-  if (spec().random)
-    EXPECT_GT(mean_abs_diff(a, b), 0.01) << "different seeds give the same output";
-  else
-    EXPECT_EQ(max_abs_diff_f(a, b), 0.f) << "a deterministic pattern depends on the seed";
-}
-
-TEST_P(LibGenerator, SameOutputForAnyThreadCount) {
-  ThreadPool one(1), three(3);
-  GenRun r;
-  r.type = spec().type;
-  r.graph_seed = 12345;
-  r.pool = &one;
-  Image a = r.run();
-  r.pool = &three;
-  Image b = r.run();
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_TRUE(a == b) << spec().type << " differs between 1 and 3 threads";
-}
-
-TEST_P(LibGenerator, ResolutionIndependent) {
-  if (!spec().smooth) GTEST_SKIP() << "per-pixel or hard-edged: checked per node";
-  // The 256² picture averaged down to 128² matches the 128² picture up to the finest detail.
-  Image small = run({}, 7), big = run({}, 8);
-  const double d = mean_abs_diff(small, half_size(big));
-  EXPECT_LT(d, 0.2 * std::sqrt(variance(small)) + 0.01) << spec().type << ": mean difference " << d;
-}
-
-std::string name_of(const ::testing::TestParamInfo<size_t>& info) {
-  return specs()[info.param].type;
-}
-
-INSTANTIATE_TEST_SUITE_P(Lib, LibGenerator, ::testing::Range<size_t>(0, specs().size()), name_of);
+GENERATOR_PROPERTY_SUITE(LibGenerator, specs, 7, 0.2);
 
 TEST(LibGenerator, BadParametersAreUserErrorsNamingTheField) {
   struct Bad {
@@ -292,4 +189,4 @@ TEST(LibGenerator, BadParametersAreUserErrorsNamingTheField) {
 }
 
 }  // namespace
-}  // namespace mm::test::libgen
+}  // namespace mm::test::libgen::props

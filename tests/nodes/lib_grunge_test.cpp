@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "nodes/lib_noise2_props.h"
+#include "nodes/lib_generator_props.h"
 
-namespace mm::test::libgen::n2 {
+namespace mm::test::libgen::props {
 namespace {
 
 std::vector<std::string> grunge_names() {
@@ -43,7 +43,7 @@ const std::vector<Spec>& grunge_specs() {
   return s;
 }
 
-NOISE2_PROPERTY_SUITE(LibGrunge, grunge_specs);
+GENERATOR_PROPERTY_SUITE(LibGrunge, grunge_specs, 6, 0.25);
 
 TEST(LibGrunge, CommonControlsDoWhatTheySay) {
   for (const std::string& n : grunge_names()) {
@@ -102,4 +102,4 @@ TEST(LibGrunge, EveryMapLooksDifferent) {
 }
 
 }  // namespace
-}  // namespace mm::test::libgen::n2
+}  // namespace mm::test::libgen::props

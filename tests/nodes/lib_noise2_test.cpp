@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "nodes/lib_noise2_props.h"
+#include "nodes/lib_generator_props.h"
 #include "sbs/sbs_reader.h"
 
-namespace mm::test::libgen::n2 {
+namespace mm::test::libgen::props {
 namespace {
 
 const std::vector<Spec>& noise_specs() {
@@ -66,7 +66,7 @@ const std::vector<Spec>& noise_specs() {
   return s;
 }
 
-NOISE2_PROPERTY_SUITE(LibNoise2, noise_specs);
+GENERATOR_PROPERTY_SUITE(LibNoise2, noise_specs, 6, 0.25);
 
 // Mean absolute difference between horizontal neighbours and between vertical neighbours.
 std::pair<double, double> directional_gradients(const Image& img) {
@@ -245,4 +245,4 @@ TEST(LibNoise2, CorpusInstancesBind) {
 }
 
 }  // namespace
-}  // namespace mm::test::libgen::n2
+}  // namespace mm::test::libgen::props

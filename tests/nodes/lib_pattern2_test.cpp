@@ -10,43 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "nodes/lib_test_util.h"
+#include "nodes/lib_generator_props.h"
 #include "nodes/pixel_test_util.h"
 #include "sbs/sbs_reader.h"
 #include "support/golden.h"
 
-namespace mm::test::libgen {
+namespace mm::test::libgen::props {
 namespace {
-
-using Params = std::map<std::string, Value>;
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
-Value F2(float a, float b) {
-  return Value{Float2{a, b}};
-}
-Value F3(float a, float b, float c) {
-  return Value{Float3{a, b, c}};
-}
-
-struct Sweep {
-  Params baseline;
-  Params changed;
-};
-
-struct Spec {
-  const char* type;
-  bool random;  // uses the seed at the defaults
-  bool smooth;  // continuous and periodic: the generic seam and resolution checks apply
-  std::vector<Sweep> sweeps;
-};
 
 const std::vector<Spec>& specs() {
   static const std::vector<Spec> s = {
@@ -135,84 +105,7 @@ const std::vector<Spec>& specs() {
   return s;
 }
 
-class LibPattern2 : public ::testing::TestWithParam<size_t> {
- protected:
-  const Spec& spec() const { return specs()[GetParam()]; }
-  Image run(Params p = {}, int size_log2 = 7) const {
-    return gen(spec().type, std::move(p), size_log2);
-  }
-};
-
-TEST_P(LibPattern2, GoldenAtDefaults) {
-  Image img = run();
-  ASSERT_EQ(img.width(), 128);
-  ASSERT_EQ(img.channels(), 1);
-  expect_golden(std::string("lib/") + spec().type, img);
-}
-
-TEST_P(LibPattern2, EveryParameterChangesTheOutput) {
-  for (const Sweep& s : spec().sweeps) {
-    Params changed = s.baseline;
-    for (const auto& [k, v] : s.changed) changed[k] = v;
-    Image a = run(s.baseline), b = run(changed);
-    EXPECT_GT(mean_abs_diff(a, b), 1e-3)
-        << spec().type << ": " << s.changed.begin()->first << " does not change the output";
-  }
-}
-
-TEST_P(LibPattern2, ValuesStayInUnitRange) {
-  EXPECT_TRUE(all_in_unit_range(run()));
-  for (const Sweep& s : spec().sweeps) {
-    Params changed = s.baseline;
-    for (const auto& [k, v] : s.changed) changed[k] = v;
-    EXPECT_TRUE(all_in_unit_range(run(changed))) << spec().type << " " << s.changed.begin()->first;
-  }
-}
-
-TEST_P(LibPattern2, Seamless) {
-  if (!spec().smooth) GTEST_SKIP() << "hard-edged or non-periodic: checked per node";
-  Image img = run();
-  const double inside = interior_gradient(img), border = border_gradient(img);
-  EXPECT_GT(inside, 0.0);
-  EXPECT_LE(border, 2.0 * inside + 1e-4)
-      << spec().type << " inside " << inside << " border " << border;
-}
-
-TEST_P(LibPattern2, Seeded) {
-  Image a = run({{"randomseed", I(0)}}), a2 = run({{"randomseed", I(0)}});
-  Image b = run({{"randomseed", I(7)}});
-  EXPECT_EQ(max_abs_diff_f(a, a2), 0.f) << "same seed, different output";
-  if (spec().random)
-    EXPECT_GT(mean_abs_diff(a, b), 0.01) << "different seeds give the same output";
-  else
-    EXPECT_EQ(max_abs_diff_f(a, b), 0.f) << "a deterministic pattern depends on the seed";
-}
-
-TEST_P(LibPattern2, SameOutputForAnyThreadCount) {
-  ThreadPool one(1), three(3);
-  GenRun r;
-  r.type = spec().type;
-  r.graph_seed = 12345;
-  r.pool = &one;
-  Image a = r.run();
-  r.pool = &three;
-  Image b = r.run();
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_TRUE(a == b) << spec().type << " differs between 1 and 3 threads";
-}
-
-TEST_P(LibPattern2, ResolutionIndependent) {
-  if (!spec().smooth) GTEST_SKIP() << "hard-edged: checked per node";
-  Image small = run({}, 7), big = run({}, 8);
-  const double d = mean_abs_diff(small, half_size(big));
-  EXPECT_LT(d, 0.2 * std::sqrt(variance(small)) + 0.01) << spec().type << ": mean difference " << d;
-}
-
-std::string name_of(const ::testing::TestParamInfo<size_t>& info) {
-  return specs()[info.param].type;
-}
-
-INSTANTIATE_TEST_SUITE_P(Lib, LibPattern2, ::testing::Range<size_t>(0, specs().size()), name_of);
+GENERATOR_PROPERTY_SUITE(LibPattern2, specs, 7, 0.2);
 
 TEST(LibPattern2, BadParametersAreUserErrorsNamingTheField) {
   struct Bad {
@@ -291,7 +184,7 @@ TEST(LibCube3D, ThreeFacesInThreeGrays) {
 }
 
 TEST(LibMesh, PlainWeaveHeights) {
-  Image img = gen("mesh_1");  // Tiling 4: 8 wires of 16 px per side
+  Image img = gen("mesh_1");                  // Tiling 4: 8 wires of 16 px per side
   EXPECT_NEAR(*img.at(8, 8), 1.f, 0.01f);     // crossing (0, 0): the upper wire's crest
   EXPECT_NEAR(*img.at(24, 8), 1.f, 0.01f);    // crossing (1, 0), the other wire on top
   EXPECT_FLOAT_EQ(*img.at(0, 0), 0.f);        // the hole between wires
@@ -568,4 +461,4 @@ TEST(LibPattern2Corpus, InstancesBindToTheCatalog) {
 }
 
 }  // namespace
-}  // namespace mm::test::libgen
+}  // namespace mm::test::libgen::props
