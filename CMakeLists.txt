@@ -42,6 +42,9 @@ find_package(ZLIB REQUIRED)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 # Graph pictures, Text and SVG nodes: Cairo (PNG and SVG surfaces) with FreeType fonts.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-svg cairo-png freetype2)
+# The OpenAI-compatible client and server: Debian's compiled cpp-httplib (its pkg-config flags
+# give the OpenSSL/zlib/Brotli macros the library was built with; every user must see them).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Catalog YAML embedded into the library.
 file(GLOB_RECURSE MM_CATALOG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/catalog/*.yaml)
@@ -60,7 +63,8 @@ target_include_directories(multimat_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(multimat_core PUBLIC MM_VERSION="${PROJECT_VERSION}"
                            MM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(multimat_core PUBLIC yaml-cpp pugixml::pugixml nlohmann_json::nlohmann_json
-                      PNG::PNG ZLIB::ZLIB PkgConfig::OPENEXR PkgConfig::CAIRO Threads::Threads)
+                      PNG::PNG ZLIB::ZLIB PkgConfig::OPENEXR PkgConfig::CAIRO Threads::Threads
+                      PkgConfig::HTTPLIB)
 
 # Node implementations register themselves from static initializers: link the whole archive.
 add_library(multimat::lib INTERFACE IMPORTED)

@@ -194,6 +194,21 @@ const std::vector<CliOption>& build_table() {
          o.exclude_split = v;
        }},
 
+      {{"--host"},
+       "HOST",
+       "serve: address to listen on (default 127.0.0.1)",
+       {"serve"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --host: empty address");
+         o.host = v;
+       }},
+      {{"--port"},
+       "P",
+       "serve: TCP port (default 8080; 0: any free port)",
+       {"serve"},
+       [](CliOptions& o, const std::string& v) {
+         o.port = static_cast<int>(parse_int_option("--port", v, 0, 65535));
+       }},
       {{"--model"},
        "PATH",
        "serve, generate: embedded model file (default: the model the build trained; generate "

@@ -52,6 +52,10 @@ struct CliOptions {
   // train
   std::string exclude_split;  // --exclude-split FILE
 
+  // serve: the OpenAI-compatible API (src/models/openai_server.h)
+  std::string host = "127.0.0.1";  // --host
+  int port = 8080;                 // --port (0: any free port)
+
   // serve, generate
   std::string model;               // --model: embedded model file (empty: the default model)
 
