@@ -386,10 +386,13 @@ TEST(EmbeddedDefaultModel, BuiltLoadsFastAndProposesQuickly) {
   EXPECT_FALSE(c.empty());
   // The default model's sources never include a held-out material.
   fs::path split = fs::path(MM_SOURCE_DIR) / "materials" / "split.yaml";
-  if (fs::exists(split))
-    for (const std::string& held : read_held_out_names(split))
-      for (const std::string& s : m->stats().sources)
+  if (fs::exists(split)) {
+    for (const std::string& held : read_held_out_names(split)) {
+      for (const std::string& s : m->stats().sources) {
         EXPECT_NE(s.substr(0, s.find('#')), held + ".yaml") << s;
+      }
+    }
+  }
 }
 
 }  // namespace
