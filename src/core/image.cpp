@@ -3,10 +3,96 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <mutex>
 
 #include "core/diagnostic.h"
 
 namespace mm {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kPoolEnabled = false;  // keep use-after-free detectable
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kPoolEnabled = false;
+#else
+constexpr bool kPoolEnabled = true;
+#endif
+#else
+constexpr bool kPoolEnabled = true;
+#endif
+
+constexpr size_t kPoolMinFloats = (size_t(1) << 20) / sizeof(float);
+
+struct PixelPool {
+  std::mutex mu;
+  std::multimap<size_t, float*> idle;  // by size in floats
+  uint64_t bytes = 0;
+  uint64_t limit = uint64_t(1) << 30;
+
+  float* take(size_t n) {
+    if (kPoolEnabled && n >= kPoolMinFloats) {
+      std::lock_guard<std::mutex> lock(mu);
+      auto it = idle.find(n);
+      if (it != idle.end()) {
+        float* p = it->second;
+        idle.erase(it);
+        bytes -= n * sizeof(float);
+        return p;
+      }
+    }
+    return new float[n];  // default-initialized: no zeroing pass
+  }
+  void give(float* p, size_t n) noexcept {
+    if (kPoolEnabled && n >= kPoolMinFloats) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (bytes + n * sizeof(float) <= limit) {
+        try {
+          idle.emplace(n, p);
+          bytes += n * sizeof(float);
+          return;
+        } catch (...) {  // no memory for the entry: free the buffer instead
+        }
+      }
+    }
+    delete[] p;
+  }
+  void trim(uint64_t to) {
+    std::lock_guard<std::mutex> lock(mu);
+    // Largest buffers first: they cost the most to keep.
+    while (bytes > to && !idle.empty()) {
+      auto it = std::prev(idle.end());
+      bytes -= it->first * sizeof(float);
+      delete[] it->second;
+      idle.erase(it);
+    }
+  }
+};
+
+PixelPool& pool() {
+  static PixelPool* p = new PixelPool;  // never destroyed: images may die during static exit
+  return *p;
+}
+
+}  // namespace
+
+void PixelBufferRelease::operator()(float* p) const noexcept {
+  if (p) pool().give(p, floats);
+}
+
+void set_pixel_pool_limit(uint64_t bytes) {
+  {
+    std::lock_guard<std::mutex> lock(pool().mu);
+    pool().limit = bytes;
+  }
+  pool().trim(bytes);
+}
+
+uint64_t pixel_pool_bytes() {
+  std::lock_guard<std::mutex> lock(pool().mu);
+  return pool().bytes;
+}
 
 Image::Image(int width, int height, int channels) : Image(width, height, channels, 0.f) {}
 
@@ -22,13 +108,14 @@ Image Image::uninitialized(int width, int height, int channels) {
   img.h_ = height;
   img.c_ = channels;
   img.n_ = static_cast<size_t>(width) * height * channels;
-  img.px_.reset(new float[img.n_]);  // default-initialized: no zeroing pass
+  img.px_ =
+      std::unique_ptr<float[], PixelBufferRelease>(pool().take(img.n_), PixelBufferRelease{img.n_});
   return img;
 }
 
 Image::Image(const Image& o) : w_(o.w_), h_(o.h_), c_(o.c_), n_(o.n_) {
   if (n_) {
-    px_.reset(new float[n_]);
+    px_ = std::unique_ptr<float[], PixelBufferRelease>(pool().take(n_), PixelBufferRelease{n_});
     std::memcpy(px_.get(), o.px_.get(), n_ * sizeof(float));
   }
 }

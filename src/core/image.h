@@ -9,6 +9,18 @@
 
 namespace mm {
 
+// Pixel buffers of large images are recycled: a buffer of 1 MiB or more goes back to a pool when
+// its image dies and the next image of the same size takes it. Fresh allocations of that size
+// are mmapped by the C library and page-faulted on first touch, which at 2048² (16-64 MiB per
+// image) costs more than most nodes' arithmetic; a recycled buffer is already mapped.
+struct PixelBufferRelease {
+  size_t floats = 0;
+  void operator()(float* p) const noexcept;
+};
+// Idle bytes the pool may keep (default 1 GiB; 0 empties it and disables recycling).
+void set_pixel_pool_limit(uint64_t bytes);
+uint64_t pixel_pool_bytes();  // idle bytes held now
+
 class Image {
  public:
   Image() = default;
@@ -57,7 +69,7 @@ class Image {
  private:
   int w_ = 0, h_ = 0, c_ = 0;
   size_t n_ = 0;
-  std::unique_ptr<float[]> px_;
+  std::unique_ptr<float[], PixelBufferRelease> px_;
 };
 
 using ImagePtr = std::shared_ptr<const Image>;

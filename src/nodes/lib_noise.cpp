@@ -1,7 +1,9 @@
 // Library noise generators: perlin_noise, clouds_1, clouds_2, fractal_sum_base, bnw_spots_1,
 // gaussian_noise, white_noise. Our own constructions in the spirit of Substance's FX-map noises
 // (stamped patterns on integer lattices, one lattice per octave); see the catalog notes.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
@@ -47,6 +49,45 @@ struct Octave {
     });
     return sum;
   }
+
+  // eval() at the pixel centres of one row (u = (x + 0.5) / w, v), added cell by cell into
+  // acc[0..w) (zeroed by the caller); cx is scratch of w floats. Each pixel receives the cells
+  // eval() visits in eval()'s order (cell rows, then columns) and the cells skipped here add
+  // nothing in eval() either, so the sums are bit-identical; a cell out of reach of the row
+  // is dropped once instead of once per pixel.
+  void eval_row(float v, int w, float* acc, float* cx) const {
+    const float nn = static_cast<float>(n);
+    const float iw = 1.f / static_cast<float>(w);
+    for (int x = 0; x < w; ++x) cx[x] = ((static_cast<float>(x) + 0.5f) * iw) * nn;
+    const float reach = radius + jitter;
+    const float cy = v * nn;
+    const int j0 = static_cast<int>(std::floor(cy - reach));
+    const int j1 = static_cast<int>(std::floor(cy + reach));
+    const int i0 = static_cast<int>(std::floor(cx[0] - reach));
+    const int i1 = static_cast<int>(std::floor(cx[w - 1] + reach));
+    const float inv_r = 1.f / radius;
+    const float px_per_cell = static_cast<float>(w) / nn;
+    for (int j = j0; j <= j1; ++j) {
+      const float ly = cy - static_cast<float>(j);
+      const int wj = lib::wrap(j, n);
+      for (int i = i0; i <= i1; ++i) {
+        float ox, oy, amp;
+        cells.get(lib::wrap(i, n), wj, ox, oy, amp);
+        const float py = (ly - 0.5f - oy) * inv_r;
+        if (std::abs(py) >= 1.f) continue;
+        // Pixels whose centre is within the stamp's half-size along x, one pixel of margin.
+        const float c = static_cast<float>(i) + 0.5f + ox;
+        const int xa = std::max(0, static_cast<int>(std::floor((c - radius) * px_per_cell)) - 2);
+        const int xb = std::min(w - 1, static_cast<int>(std::ceil((c + radius) * px_per_cell)) + 1);
+        for (int x = xa; x <= xb; ++x) {
+          const float lx = cx[x] - static_cast<float>(i);
+          const float px = (lx - 0.5f - ox) * inv_r;
+          if (std::abs(px) >= 1.f) continue;
+          acc[x] += amp * lib::pattern_profile(pattern, px, py, 0.f, 0.f);
+        }
+      }
+    }
+  }
 };
 
 // A stack of octaves at lattice sizes base·2^d for d in [d0, d1], weighted by roughness^(d-d0)
@@ -90,7 +131,42 @@ struct Fractal {
     for (int k = 0; k < count; ++k) sum += weight[k] * oct[k].eval(u, v);
     return sum;
   }
+  // eval() over one row of w pixels into sum[0..w) (bit-identical); acc, cx: scratch of w.
+  void eval_row(float v, int w, float* sum, float* acc, float* cx) const {
+    std::fill(sum, sum + w, 0.f);
+    for (int k = 0; k < count; ++k) {
+      std::fill(acc, acc + w, 0.f);
+      oct[k].eval_row(v, w, acc, cx);
+      for (int x = 0; x < w; ++x) sum[x] += weight[k] * acc[x];
+    }
+  }
 };
+
+// lib::generate(c, [&](u, v) { return fn(f.eval(u, v)); }) computed row by row (identical
+// values, a fraction of the cost: see Octave::eval_row).
+template <class Fn>
+void generate_fractal(NodeContext& c, const Fractal& f, Fn&& fn) {
+  Image& out = c.new_output_uninit(0);
+  const int w = out.width(), h = out.height(), ch = out.channels();
+  const float ih = 1.f / static_cast<float>(h);
+  parallel_rows(c.pool, h, [&](int y0, int y1) {
+    std::vector<float> buf(3 * static_cast<size_t>(w));
+    float* sum = buf.data();
+    for (int y = y0; y < y1; ++y) {
+      f.eval_row((static_cast<float>(y) + 0.5f) * ih, w, sum, sum + w, sum + 2 * w);
+      float* row = out.row(y);
+      for (int x = 0; x < w; ++x) {
+        const float g = fn(sum[x]);
+        if (ch == 1) {
+          row[x] = g;
+        } else {
+          row[4 * x] = row[4 * x + 1] = row[4 * x + 2] = g;
+          row[4 * x + 3] = 1.f;
+        }
+      }
+    }
+  });
+}
 
 int max_cells(const NodeContext& c) {
   return std::min(c.width, c.height);
@@ -148,7 +224,7 @@ void clouds_1(NodeContext& c) {
   f.salt = 1;
   f.max_cells = max_cells(c);
   f.prepare(c.pool);
-  lib::generate(c, [&](float u, float v) { return lib::clamp01(0.5f + 1.1f * f.eval(u, v)); });
+  generate_fractal(c, f, [](float s) { return lib::clamp01(0.5f + 1.1f * s); });
 }
 
 // Clouds 2: rougher clouds, pyramid stamps (bilinear-like value noise with creases) at octaves
@@ -168,7 +244,7 @@ void clouds_2(NodeContext& c) {
   f.salt = 2;
   f.max_cells = max_cells(c);
   f.prepare(c.pool);
-  lib::generate(c, [&](float u, float v) { return lib::clamp01(0.5f + 1.6f * f.eval(u, v)); });
+  generate_fractal(c, f, [](float s) { return lib::clamp01(0.5f + 1.6f * s); });
 }
 
 // Fractal Sum Base: positive bell stamps added from black for octaves min_level..max_level,
@@ -203,9 +279,9 @@ void fractal_sum_base(NodeContext& c) {
   // A lattice of bells of radius R sums to pi R^2 / 5 on average: divide it out so that
   // opacity 1 gives a mean near 0.5 (the mean amplitude).
   constexpr float kBellMass = 3.14159265f * 1.5f * 1.5f / 5.f;
-  lib::generate(c, [&](float u, float v) {
+  generate_fractal(c, f, [&](float s) {
     // Deviations from the mean amplitude are tripled so the octave sum keeps its contrast.
-    const float x = lib::clamp01(opacity * (0.5f + 3.f * (f.eval(u, v) / kBellMass - 0.5f)));
+    const float x = lib::clamp01(opacity * (0.5f + 3.f * (s / kBellMass - 0.5f)));
     return lib::linstep(win, 1.f - win, x);
   });
 }
@@ -230,8 +306,7 @@ void bnw_spots_1(NodeContext& c) {
   f.salt = 4;
   f.max_cells = max_cells(c);
   f.prepare(c.pool);
-  lib::generate(
-      c, [&](float u, float v) { return lib::linstep(0.38f, 0.62f, 0.5f + 0.9f * f.eval(u, v)); });
+  generate_fractal(c, f, [](float s) { return lib::linstep(0.38f, 0.62f, 0.5f + 0.9f * s); });
 }
 
 // Gaussian noise: one lattice of wide bell stamps whose amplitudes are normally distributed.

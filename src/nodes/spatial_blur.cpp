@@ -1,4 +1,5 @@
 // Blur (box), Directional Blur and the obsolete Motion Blur.
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -53,15 +54,22 @@ Image blur_shallow_lines(const Image& in, double r, double m, ThreadPool& pool) 
     shift[x] = static_cast<int>(n);
     frac[x] = static_cast<float>(num - n * w) / static_cast<float>(w);
   }
+  // Each output row reads along a slanted line of the source, one row per few pixels: in tiles
+  // of kShearTile columns, consecutive output rows reuse the same few source rows, which stay in
+  // cache (a whole 2048-wide image does not).
+  constexpr int kShearTile = 64;
   Image sheared = Image::uninitialized(w, h, ch);
   parallel_rows(pool, h, [&](int k0, int k1) {
-    for (int k = k0; k < k1; ++k) {
-      float* o = sheared.row(k);
-      for (int x = 0; x < w; ++x) {
-        const float* p0 = in.at(x, wrap_index(k + shift[x], h));
-        const float* p1 = in.at(x, wrap_index(k + shift[x] + 1, h));
-        const float f = frac[x];
-        for (int q = 0; q < ch; ++q) o[x * ch + q] = p0[q] + (p1[q] - p0[q]) * f;
+    for (int xa = 0; xa < w; xa += kShearTile) {
+      const int xb = std::min(w, xa + kShearTile);
+      for (int k = k0; k < k1; ++k) {
+        float* o = sheared.row(k);
+        for (int x = xa; x < xb; ++x) {
+          const float* p0 = in.at(x, wrap_index(k + shift[x], h));
+          const float* p1 = in.at(x, wrap_index(k + shift[x] + 1, h));
+          const float f = frac[x];
+          for (int q = 0; q < ch; ++q) o[x * ch + q] = p0[q] + (p1[q] - p0[q]) * f;
+        }
       }
     }
   });
@@ -84,13 +92,16 @@ Image blur_shallow_lines(const Image& in, double r, double m, ThreadPool& pool) 
   // Unshear: out(x, y) = B(x, y - slope x), into the sheared buffer (no longer needed).
   Image& out = sheared;
   parallel_rows(pool, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      float* o = out.row(y);
-      for (int x = 0; x < w; ++x) {
-        const float* p0 = blurred.at(x, wrap_index(y - shift[x], h));
-        const float* p1 = blurred.at(x, wrap_index(y - shift[x] - 1, h));
-        const float f = frac[x];
-        for (int q = 0; q < ch; ++q) o[x * ch + q] = p0[q] + (p1[q] - p0[q]) * f;
+    for (int xa = 0; xa < w; xa += kShearTile) {
+      const int xb = std::min(w, xa + kShearTile);
+      for (int y = y0; y < y1; ++y) {
+        float* o = out.row(y);
+        for (int x = xa; x < xb; ++x) {
+          const float* p0 = blurred.at(x, wrap_index(y - shift[x], h));
+          const float* p1 = blurred.at(x, wrap_index(y - shift[x] - 1, h));
+          const float f = frac[x];
+          for (int q = 0; q < ch; ++q) o[x * ch + q] = p0[q] + (p1[q] - p0[q]) * f;
+        }
       }
     }
   });
