@@ -356,8 +356,9 @@ TEST(NodeGrammar, FreshIdAndEnd) {
 
 // Every node of real materials, in the context of the nodes before it, is in the language of
 // its step's grammar (types restricted to the material's, so that Lark compiles quickly), and
-// each rule-breaking variant is not.
-TEST(NodeGrammar, RealNodesMatchInvalidOnesDoNot) {
+// each rule-breaking variant is not. Heavy: Python and Lark compiles dominate; the sanitizer pass
+// would only slow them down.
+TEST(HeavyNodeGrammar, RealNodesMatchInvalidOnesDoNot) {
   std::vector<std::string> files = {"examples/brick_wall.yaml"};
   for (const auto& e : fs::directory_iterator(fs::path(MM_SOURCE_DIR) / "materials"))
     if (e.path().extension() == ".yaml" && e.path().filename() != "split.yaml")
