@@ -33,7 +33,8 @@ done
 
 grid_args=()
 for n in "${names[@]}"; do grid_args+=("$n=$out/${n}_plane.png"); done
-python3 scripts/gallery_grid.py grid "$out/grid.png" 8 128 "${grid_args[@]}"
+python3 scripts/gallery_grid.py grid "$tmp/grid.png" 10 96 "${grid_args[@]}"
+python3 scripts/gallery_grid.py compact "$tmp/grid.png" "$out/grid.png"
 
 python3 - "${names[@]}" >docs/gallery.md <<'EOF'
 import re
