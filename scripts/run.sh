@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# The main job on a fresh Debian 12 machine: installs what is missing, builds multimat and
-# renders the shipped example material to its PBR maps in out/<material>/.
-#   scripts/run.sh [MATERIAL.yaml] [SIZE]
+# The main job on a fresh Debian 12 machine: installs what is missing, builds multimat (and its
+# default embedded model) and generates a material node by node with the embedded model into
+# out/generated/sample_000/ (graph.yaml, graph.sbs, the five PBR maps, render.png, graph.png,
+# search.jsonl).
+#   scripts/run.sh                   one material, seed 0
+#   scripts/run.sh --seed 7 --num 3  any further `multimat generate` options
+#   scripts/run.sh --target photo.png  inverse generation towards a 512² render or photo
 set -euo pipefail
 cd "$(dirname "$0")/.."
-material=${1:-examples/brick_wall.yaml}
-size=${2:-512}
 scripts/install_deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j"$(nproc)" --target multimat
-name=$(basename "$material" .yaml)
-build/release/multimat render "$material" --size "$size" -o "out/$name"
-echo "multimat: wrote the maps of $name to out/$name/"
-ls -1 "out/$name"
+cmake --build --preset release -j"$(nproc)" --target multimat default_model
+build/release/multimat generate --model embedded -o out/generated "$@"
+echo "multimat: wrote the generated material(s) to out/generated/"
+ls -1 out/generated/sample_000

@@ -243,6 +243,30 @@ const std::vector<CliOption>& build_table() {
          if (v.empty()) throw UsageError("option --model-name: empty name");
          o.model_name = v;
        }},
+      {{"--server-flavour"},
+       "NAME",
+       "generate: the server's kind, which decides the grammar field: llamacpp, vllm, sglang or "
+       "openai (default: no grammar)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         if (v != "llamacpp" && v != "vllm" && v != "sglang" && v != "openai")
+           throw UsageError("option --server-flavour: '" + v +
+                            "' is not llamacpp, vllm, sglang or openai");
+         o.server_flavour = v;
+       }},
+      {{"--api-key-env"},
+       "VAR",
+       "generate: environment variable holding the server's API key (default OPENAI_API_KEY)",
+       {"generate"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --api-key-env: empty name");
+         o.api_key_env = v;
+       }},
+      {{"--completions"},
+       "",
+       "generate: text mode through /v1/completions (a prompt string) instead of chat",
+       {"generate"},
+       [](CliOptions& o, const std::string&) { o.completions = true; }},
       {{"--mode"},
        "MODE",
        "generate: how the graph so far is shown to the model: text, mixed (default) or graph",

@@ -63,6 +63,9 @@ struct CliOptions {
   std::string target;           // --target: image of the material to reproduce
   std::string server;           // --server URL of an OpenAI-compatible API
   std::string model_name;       // --model-name on that server
+  std::string server_flavour = "openai";      // --server-flavour: which grammar field it takes
+  std::string api_key_env = "OPENAI_API_KEY";  // --api-key-env: variable holding the API key
+  bool completions = false;                    // --completions: text mode via /v1/completions
   std::string synth_mode = "mixed";  // --mode: text | mixed | graph
   int num = 1;                  // --num: samples
   bool no_tree_search = false;  // --no-tree-search: the whole-graph baseline

@@ -17,10 +17,7 @@
 #include "eval/image_distance.h"
 #include "io/image_io.h"
 #include "models/embedded.h"
-#if __has_include("models/openai_client.h")
 #include "models/openai_client.h"
-#define MM_HAVE_OPENAI_CLIENT 1
-#endif
 #include "render/pbr.h"
 #include "render/preview.h"
 #include "sbs/sbs_writer.h"
@@ -37,14 +34,13 @@ std::unique_ptr<Model> make_model(const CliOptions& o) {
     if (o.model_name.empty()) throw UsageError("--server needs --model-name NAME");
     if (!o.model.empty() && o.model != "embedded")
       throw UsageError("--model PATH and --server are exclusive");
-#ifdef MM_HAVE_OPENAI_CLIENT
     OpenAIClientOptions co;
     co.base_url = o.server;
     co.model_name = o.model_name;
+    co.flavour = parse_server_flavour(o.server_flavour, "--server-flavour");
+    co.api_key_env = o.api_key_env;
+    co.use_completions = o.completions;
     return std::make_unique<OpenAIClient>(co);
-#else
-    throw UsageError("--server: this build has no OpenAI-compatible client");
-#endif
   }
   if (!o.model_name.empty()) throw UsageError("--model-name needs --server URL");
   return load_embedded_model(o.model == "embedded" ? std::string{} : o.model);
