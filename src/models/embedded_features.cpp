@@ -61,17 +61,7 @@ std::string distance_bucket(int d) {
 }
 
 std::string port_key(PortType t) {
-  switch (t) {
-    case PortType::Gray:
-      return "gray";
-    case PortType::Color:
-      return "color";
-    case PortType::Variant:
-      return "variant";
-    case PortType::Any:
-      return "any";
-  }
-  return "any";
+  return std::string(port_type_name(t));  // the catalog's names: gray, color, variant, any
 }
 
 int output_count(const std::vector<SeqNode>& seq) {

@@ -52,6 +52,24 @@ inline float rnd(uint64_t s, int i, int j) {
 inline float rnd(uint64_t s, int i) {
   return hash_float(s, static_cast<uint64_t>(static_cast<uint32_t>(i)));
 }
+// Pattern size (UV) of the size modes 1-4 that the cell generators share (Tile Generator, Tile
+// Sampler): 1 relative to the cell, 2 relative to its shorter side, 3 absolute, 4 in pixels of
+// the `res`-pixel output.
+inline Float2 cell_pattern_size(int mode, float cw, float ch, Float2 rel, Float2 abs, Float2 px,
+                                int res) {
+  switch (mode) {
+    case 1:
+      return {cw * rel[0], ch * rel[1]};
+    case 2: {
+      const float m = std::min(cw, ch);
+      return {m * rel[0], m * rel[1]};
+    }
+    case 3:
+      return abs;
+    default:
+      return {px[0] / static_cast<float>(res), px[1] / static_cast<float>(res)};
+  }
+}
 // Standard normal draw (Box-Muller on two independent uniforms of the same cell).
 inline float rnd_normal(uint64_t s, int i, int j) {
   const float u1 = 1.f - rnd(s, i, j);  // (0, 1]

@@ -155,30 +155,12 @@ bool make_stamp(const SamplerParams& p, const Maps& maps, int i, int j, Stamp& s
   }
 
   // Size.
-  float sx, sy;
-  switch (p.size_mode) {
-    case kSizeNone:
-      sx = cw;
-      sy = ch;
-      break;
-    case kSizeScale:
-      sx = cw * p.size[0];
-      sy = ch * p.size[1];
-      break;
-    case kSizeSquare: {
-      const float m = std::min(cw, ch);
-      sx = m * p.size[0];
-      sy = m * p.size[1];
-      break;
-    }
-    case kSizeAbsolute:
-      sx = p.size_abs[0];
-      sy = p.size_abs[1];
-      break;
-    default:
-      sx = p.size_px[0] / static_cast<float>(p.res);
-      sy = p.size_px[1] / static_cast<float>(p.res);
-      break;
+  float sx = cw, sy = ch;  // size mode "none": the cell
+  if (p.size_mode != kSizeNone) {
+    const Float2 s =
+        lib::cell_pattern_size(p.size_mode, cw, ch, p.size, p.size_abs, p.size_px, p.res);
+    sx = s[0];
+    sy = s[1];
   }
   const float scale_factor = 1.f - p.scale_random * lib::rnd(p.s_scale, i, j);
   sx *= p.scale * scale_factor * (1.f - p.size_random[0] * lib::rnd(p.s_size_x, i, j));

@@ -88,24 +88,13 @@ Tile make_tile(const TileParams& p, int iw, int jw) {
       sy = ch * (1.f - iy);
       break;
     }
-    case kScale:
-      sx = cw * p.size_scale[0];
-      sy = ch * p.size_scale[1];
-      break;
-    case kScaleSquare: {
-      const float m = std::min(cw, ch);
-      sx = m * p.size_scale[0];
-      sy = m * p.size_scale[1];
+    default: {
+      const Float2 s =
+          lib::cell_pattern_size(p.size_mode, cw, ch, p.size_scale, p.size_abs, p.size_px, p.res);
+      sx = s[0];
+      sy = s[1];
       break;
     }
-    case kAbsolute:
-      sx = p.size_abs[0];
-      sy = p.size_abs[1];
-      break;
-    default:
-      sx = p.size_px[0] / static_cast<float>(p.res);
-      sy = p.size_px[1] / static_cast<float>(p.res);
-      break;
   }
   // Middle size alternates columns and rows around 0.5 (neutral).
   sx *= 2.f * ((iw & 1) ? 1.f - p.middle[0] : p.middle[0]);

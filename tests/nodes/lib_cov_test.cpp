@@ -19,6 +19,7 @@
 #include "support/golden.h"
 #include "support/one_node.h"
 #include "support/test_images.h"
+#include "support/values.h"
 
 namespace mm::test::libcov {
 namespace {
@@ -30,19 +31,6 @@ using Inputs = std::map<std::string, Image>;
 
 constexpr float kTau = 6.28318530717958647692f;
 constexpr int kN = 64;
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
-Value F3(float a, float b, float c) {
-  return Value{Float3{a, b, c}};
-}
 
 // A binary periodic mask: one disc of radius 9.6 px per 32 px tile.
 Image disc_mask(int n = kN) {

@@ -9,13 +9,10 @@
 
 #include "nodes/lib_test_util.h"
 #include "support/golden.h"
+#include "support/values.h"
 
 namespace mm::test::libgen {
 namespace {
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
 
 // Mean absolute difference between neighbours along x and along y (with wrap-around).
 void directional_gradients(const Image& img, double& gx, double& gy) {

@@ -16,27 +16,12 @@
 #include "nodes/spatial_test_util.h"
 #include "support/golden.h"
 #include "support/test_images.h"
+#include "support/values.h"
 
 namespace mm::test::libfilter {
 
 using Params = std::map<std::string, Value>;
 using Inputs = std::map<std::string, Image>;
-
-inline Value I(int v) {
-  return Value{int32_t{v}};
-}
-inline Value F(float v) {
-  return Value{v};
-}
-inline Value B(bool v) {
-  return Value{v};
-}
-inline Value F2(float a, float b) {
-  return Value{Float2{a, b}};
-}
-inline Value F4(float a, float b, float c, float d) {
-  return Value{Float4{a, b, c, d}};
-}
 
 inline constexpr int kSize = 64;
 inline constexpr double kTwoPi = 6.283185307179586;

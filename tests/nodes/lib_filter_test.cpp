@@ -19,6 +19,7 @@
 #include "sbs/sbs_reader.h"
 #include "support/golden.h"
 #include "support/test_images.h"
+#include "support/values.h"
 
 namespace mm::test::libfilt {
 namespace {
@@ -30,25 +31,6 @@ using Params = std::map<std::string, Value>;
 using Inputs = std::map<std::string, Image>;
 
 constexpr float kTau = 6.28318530717958647692f;
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
-Value F2(float a, float b) {
-  return Value{Float2{a, b}};
-}
-Value F3(float a, float b, float c) {
-  return Value{Float3{a, b, c}};
-}
-Value F4(float a, float b, float c, float d) {
-  return Value{Float4{a, b, c, d}};
-}
 
 // ---- synthetic, seamless inputs (64 px unless said) ------------------------------------------
 

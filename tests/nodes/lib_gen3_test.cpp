@@ -12,27 +12,12 @@
 #include "support/golden.h"
 #include "support/one_node.h"
 #include "support/test_images.h"
+#include "support/values.h"
 
 namespace mm::test::libgen {
 namespace {
 
 using Params = std::map<std::string, Value>;
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
-Value F2(float a, float b) {
-  return Value{Float2{a, b}};
-}
-Value F4(float a, float b, float c, float d) {
-  return Value{Float4{a, b, c, d}};
-}
 
 // Runs `type` with params and input images (slot -> image) at 2^size_log2.
 Image run_node(const std::string& type, Params params = {}, std::map<std::string, Image> in = {},

@@ -14,6 +14,7 @@
 
 #include "nodes/lib_test_util.h"
 #include "support/golden.h"
+#include "support/values.h"
 
 namespace mm::test::libgen::props {
 
@@ -38,22 +39,6 @@ struct Spec {
   Spec(const char* t, bool random_, bool smooth, std::vector<Sweep> s)
       : type(t), random(random_), seamless(smooth), continuous(smooth), sweeps(std::move(s)) {}
 };
-
-inline Value I(int v) {
-  return Value{int32_t{v}};
-}
-inline Value F(float v) {
-  return Value{v};
-}
-inline Value B(bool v) {
-  return Value{v};
-}
-inline Value F2(float a, float b) {
-  return Value{Float2{a, b}};
-}
-inline Value F3(float a, float b, float c) {
-  return Value{Float3{a, b, c}};
-}
 
 inline Params merged(const Sweep& s) {
   Params p = s.baseline;

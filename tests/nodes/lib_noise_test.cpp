@@ -5,16 +5,10 @@
 #include <cmath>
 
 #include "nodes/lib_test_util.h"
+#include "support/values.h"
 
 namespace mm::test::libgen {
 namespace {
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
 
 TEST(LibNoise, HigherScaleGivesFinerNoise) {
   for (const char* type : {"perlin_noise", "clouds_1", "clouds_2", "bnw_spots_1", "gaussian_noise",

@@ -5,19 +5,10 @@
 #include <numbers>
 
 #include "nodes/lib_test_util.h"
+#include "support/values.h"
 
 namespace mm::test::libgen {
 namespace {
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
 
 float fract(float v) {
   return v - std::floor(v);

@@ -6,25 +6,10 @@
 
 #include "nodes/lib_test_util.h"
 #include "nodes/pixel_test_util.h"
+#include "support/values.h"
 
 namespace mm::test::libgen {
 namespace {
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
-Value F2(float a, float b) {
-  return Value{Float2{a, b}};
-}
-Value F4(float a, float b, float c, float d) {
-  return Value{Float4{a, b, c, d}};
-}
 
 // 4 × 4 squares on 128 px: cells of 32 px.
 std::map<std::string, Value> squares(std::map<std::string, Value> extra = {}) {

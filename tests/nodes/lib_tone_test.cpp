@@ -21,6 +21,7 @@
 #include "sbs/sbs_reader.h"
 #include "support/golden.h"
 #include "support/test_images.h"
+#include "support/values.h"
 
 namespace mm::test {
 namespace {
@@ -28,22 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using Params = std::map<std::string, Value>;
 using Inputs = std::map<std::string, Image>;
-
-Value I(int v) {
-  return Value{int32_t{v}};
-}
-Value F(float v) {
-  return Value{v};
-}
-Value B(bool v) {
-  return Value{v};
-}
-Value F3(float a, float b, float c) {
-  return Value{Float3{a, b, c}};
-}
-Value F4(float a, float b, float c, float d) {
-  return Value{Float4{a, b, c, d}};
-}
 
 constexpr float kTau = 6.28318530718f;
 
