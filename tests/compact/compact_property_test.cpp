@@ -175,11 +175,11 @@ class Gen {
     d.sbs_package = chance(0.7) ? "sbs://lib_" + std::to_string(k) + ".sbs" : "";
     d.sbs_graph = "graph " + std::to_string(k);
     for (int i = uniform(0, 3); i > 0; --i)
-      d.inputs.push_back(
-          {"in" + std::to_string(i), static_cast<PortType>(uniform(0, 2)), false, false, ""});
+      d.inputs.push_back({"in" + std::to_string(i), static_cast<PortType>(uniform(0, 2)), false,
+                          false, false, ""});
     for (int i = uniform(0, 3); i > 0; --i)
-      d.outputs.push_back(
-          {"out" + std::to_string(i), static_cast<PortType>(uniform(0, 2)), false, false, ""});
+      d.outputs.push_back({"out" + std::to_string(i), static_cast<PortType>(uniform(0, 2)), false,
+                           false, false, ""});
     for (int i = uniform(0, 4); i > 0; --i) {
       ParamDef p;
       p.name = "P" + std::to_string(i);

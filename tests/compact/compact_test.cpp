@@ -273,10 +273,10 @@ std::shared_ptr<const NodeDef> custom_def() {
   d.kind = NodeKind::Library;
   d.sbs_package = "sbs://pattern_tile_generator.sbs";
   d.sbs_graph = "tile_generator";
-  d.inputs = {{"Pattern_Input", PortType::Gray, false, false, ""},
-              {"Background", PortType::Variant, false, false, ""}};
-  d.outputs = {{"Output", PortType::Gray, false, false, ""},
-               {"Mask", PortType::Gray, false, false, ""}};
+  d.inputs = {{"Pattern_Input", PortType::Gray, false, false, false, ""},
+              {"Background", PortType::Variant, false, false, false, ""}};
+  d.outputs = {{"Output", PortType::Gray, false, false, false, ""},
+               {"Mask", PortType::Gray, false, false, false, ""}};
   ParamDef x;
   x.name = "X_Amount";
   x.type = ValueType::Int;
