@@ -109,7 +109,9 @@ json OpenAIClient::request_body(const GenerationContext& ctx, const SampleOption
   body["temperature"] = options.temperature;
   body["top_p"] = options.top_p;
   body["max_tokens"] = options.max_tokens;
-  body["seed"] = seed;
+  // Servers take 32-bit seeds (llama.cpp a uint32, vLLM and hosted APIs an int): fold the 64-bit
+  // search seed into a non-negative int32 so every server accepts it.
+  body["seed"] = static_cast<int64_t>((seed ^ (seed >> 32)) & 0x7fffffffu);
   if (!o_.stop.empty()) body["stop"] = o_.stop;
   if (o_.constrained && o_.flavour != ServerFlavour::OpenAI && ctx.graph) {
     const std::string gbnf = !ctx.grammar_gbnf.empty()

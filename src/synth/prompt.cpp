@@ -4,6 +4,7 @@
 
 #include "compact/compact.h"
 #include "core/diagnostic.h"
+#include "graph/validate.h"
 #include "io/image_io.h"
 #include "viz/graph_picture.h"
 #include "viz/layout.h"
@@ -248,15 +249,21 @@ PromptMode parse_system(const std::string& sys) {
 }
 
 void states_from_graph(ParsedPrompt& p, const Catalog& catalog) {
-  // Text mode carries no output types: take them from the catalog (variant ports: its default).
-  for (const Node& n : p.graph.nodes) {
+  // Text mode carries no output types: infer them as validation does (variant nodes follow their
+  // inputs), so a served model sees the same gray/colour ends as one called in-process.
+  const GraphTypes types = infer_types(p.graph, catalog);
+  for (size_t i = 0; i < p.graph.nodes.size(); ++i) {
+    const Node& n = p.graph.nodes[i];
     NodeState s;
     s.id = n.id;
     s.type = n.type;
-    if (const NodeDef* def = node_def(n, catalog))
+    if (i < types.outputs.size() && !types.outputs[i].empty()) {
+      for (PortType t : types.outputs[i]) s.color.push_back(t == PortType::Color);
+    } else if (const NodeDef* def = node_def(n, catalog)) {
       for (const auto& o : def->outputs)
         s.color.push_back(o.type == PortType::Color ||
                           (o.type != PortType::Gray && def->variant_default == PortType::Color));
+    }
     p.nodes.push_back(std::move(s));
   }
 }

@@ -429,6 +429,14 @@ TEST(ClientFaults, FlavourFieldsKeyInFlightAndBackoff) {
   EXPECT_TRUE(body_for(ServerFlavour::Vllm)["structured_outputs"]["grammar"].is_string());
   EXPECT_FALSE(body_for(ServerFlavour::OpenAI).contains("grammar"));
   EXPECT_FALSE(body_for(ServerFlavour::OpenAI).contains("structured_outputs"));
+  // 64-bit search seeds are sent as non-negative 32-bit ints (what every server accepts), and
+  // still differ for different seeds.
+  OpenAIClientOptions sc = fast_client("http://127.0.0.1:1");
+  const json big = OpenAIClient(sc).request_body(ctx, so, 1, 0xfedcba9876543210ull);
+  ASSERT_TRUE(big["seed"].is_number_integer());
+  EXPECT_GE(big["seed"].get<int64_t>(), 0);
+  EXPECT_LE(big["seed"].get<int64_t>(), 0x7fffffff);
+  EXPECT_NE(big["seed"], OpenAIClient(sc).request_body(ctx, so, 1, 0xfedcba9876543211ull)["seed"]);
   // Backoff: deterministic in the seed, exponential, jittered within [0.5, 1.5), capped.
   OpenAIClientOptions b = fast_client("http://127.0.0.1:1");
   b.backoff_seconds = 1;

@@ -88,8 +88,11 @@ TEST(Prompt, TextModeLayoutAndRoundTrip) {
   EXPECT_FLOAT_EQ(p.target->at(0, 20)[1], q8(20 / 63.f));
   ASSERT_EQ(p.nodes.size(), 9u);
   EXPECT_EQ(p.nodes[8].id, "clouds");
-  // Text mode carries no output types: the catalog's (uniform in gray mode is still "variant").
+  // Text mode carries no output types: they are inferred as validation does, so variant nodes
+  // (uniform in gray mode, blends and transforms of gray masks) are gray, as in-process.
   EXPECT_EQ(p.nodes[8].color.size(), Catalog::builtin().find("clouds_2")->outputs.size());
+  for (int i : {0, 1, 2, 4, 7})
+    EXPECT_EQ(p.nodes[i].color, std::vector<bool>{false}) << p.nodes[i].id;
   const GenerationContext c = p.context();
   EXPECT_EQ(c.graph, &p.graph);
   EXPECT_NE(c.target, nullptr);
