@@ -179,9 +179,16 @@ def main(path):
         w(f"Ratio: **{ms(pp) / ms(loop):.2f}x**.")
         w("")
 
-    step = runs.get("BM_SearchStep64")
-    pic = runs.get("BM_GraphPicture64")
-    mat = runs.get("BM_EmbeddedMaterial")
+    def first(prefix):
+        # Benchmarks with a fixed iteration count carry it in their name ("/iterations:2").
+        for name, b in runs.items():
+            if name == prefix or name.startswith(prefix + "/"):
+                return b
+        return None
+
+    step = first("BM_SearchStep64")
+    pic = first("BM_GraphPicture64")
+    mat = first("BM_EmbeddedMaterial")
     if step or pic or mat:
         w("## Synthesis (bench/bench_synth.cpp)")
         w("")
