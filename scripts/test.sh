@@ -13,7 +13,9 @@ ctest_args=(-LE slow -E '(^|/)Slow')
 for a in "$@"; do
   case "$a" in
     --all) ctest_args=() ;;
-    --asan) preset=asan ctest_args=(-LE slow -E '(^|/)(Slow|Heavy)') ;;
+    # The asan preset runs each test executable as a few gtest shards whose filter leaves out
+    # Slow* and Heavy* suites (MM_TEST_FILTER in CMakePresets.json).
+    --asan) preset=asan ctest_args=() ;;
     *) echo "usage: scripts/test.sh [--all] [--asan]" >&2; exit 2 ;;
   esac
 done

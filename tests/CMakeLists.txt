@@ -13,6 +13,11 @@ target_compile_definitions(mm_test_support PUBLIC
   MM_BINARY_DIR="${CMAKE_BINARY_DIR}"
   MM_BINARY="$<TARGET_FILE:multimat>")
 
+# MM_TEST_SHARDS = 0: one ctest test per gtest test (gtest_discover_tests). N > 0: each executable
+# runs as N ctest tests (gtest sharding), each running the tests that MM_TEST_FILTER selects.
+set(MM_TEST_SHARDS 0 CACHE STRING "ctest tests per test executable (0: one per gtest test)")
+set(MM_TEST_FILTER "*" CACHE STRING "gtest filter of the sharded test runs")
+
 # One test executable per folder under tests/ (tests/<area>/*.cpp -> test_<area>).
 file(GLOB MM_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${MM_TEST_DIRS})
@@ -28,6 +33,19 @@ foreach(dir ${MM_TEST_DIRS})
   target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_${area} PRIVATE mm_test_support GTest::gtest_main)
   add_dependencies(test_${area} multimat)
-  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area}
-                       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  if(MM_TEST_SHARDS GREATER 0)
+    # A few processes per executable instead of one per test: under the sanitizers, starting a
+    # process costs about a quarter of a second, which over two thousand tests is minutes.
+    math(EXPR last_shard "${MM_TEST_SHARDS} - 1")
+    foreach(shard RANGE ${last_shard})
+      add_test(NAME test_${area}/shard_${shard}
+               COMMAND test_${area} "--gtest_filter=${MM_TEST_FILTER}"
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(test_${area}/shard_${shard} PROPERTIES LABELS ${area}
+        ENVIRONMENT "GTEST_TOTAL_SHARDS=${MM_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}")
+    endforeach()
+  else()
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area}
+                         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endif()
 endforeach()
