@@ -430,7 +430,11 @@ class Compiler {
       auto it = n.data.find(op);
       for (int c = 0; c < k; ++c) {
         int idx = it == n.data.end() ? (k == 1 ? 0 : c) : int(component(it->second, c));
-        r.c.push_back(v.c[idx]);
+        // Lanes past the input's width read zero (see the type checker).
+        if (idx >= int(v.c.size()))
+          r.c.push_back(op[0] == 'i' ? iconst(0) : fconst(0.f));
+        else
+          r.c.push_back(v.c[idx]);
       }
       return r;
     }

@@ -206,7 +206,6 @@ class Checker {
             {"vector"},
             is ? +[](VT x) { return is_int_type(x); } : +[](VT x) { return is_float_type(x); },
             is ? "an int type" : "a float type");
-        int w = component_count(ty);
         auto it = n.data.find(op);
         std::vector<int> idx;
         if (it == n.data.end()) {
@@ -219,9 +218,14 @@ class Checker {
                      tn(type_of(v)));
           for (int c = 0; c < k; ++c) idx.push_back(int(component(v, c)));
         }
+        // Substance keeps every vector in a 4-lane register: an index past the input's width
+        // (the corpus swizzles z/w of a float2 $pos) reads a zero lane [uncertain: the
+        // engine's behaviour is not documented]. Only indices outside x..w are refused.
         for (int c : idx)
-          if (c < 0 || c >= w)
-            fail(i, "vector", "component index " + std::to_string(c) + " is outside " + tn(ty));
+          if (c < 0 || c > 3)
+            fail(i, "vector",
+                 "component index " + std::to_string(c) + " is outside " + tn(ty) +
+                     " (indices are 0..3)");
         return result(is ? ivec(k) : fvec(k));
       }
       if (k >= 2 && (op == "vector" + ks || op == "ivector" + ks)) {

@@ -187,6 +187,12 @@ TEST(FnEval, VectorsSwizzlesCasts) {
   EXPECT_EQ(ev("toint3([1.5, 2.5, 3.5])"), Value(Int3{1, 2, 3}));
   EXPECT_EQ(ev("toint4([1e20, -1e20, 0.0, 9.9])"), Value(Int4{INT32_MAX, INT32_MIN, 0, 9}));
   EXPECT_EQ(ev("passthrough([1, 2])"), Value(Int2{1, 2}));
+  // Indices past the input's width (z/w of a float2, as GBT_Autotransform's Shape_to_RectData
+  // reads of $pos) read zero lanes.
+  EXPECT_EQ(ev("swizzle1([1.0, 2.0]; 3)"), Value(0.f));
+  EXPECT_EQ(ev("swizzle4([1.0, 2.0]; [2, 0, 3, 1])"), Value(Float4{0, 1, 0, 2}));
+  EXPECT_EQ(ev("iswizzle2([7, 8, 9]; [3, 2])"), Value(Int2{0, 9}));
+  EXPECT_EQ(ev("add(swizzle1(5.0; 1), 1.0)"), Value(1.f));
 }
 
 TEST(FnEval, ConstantsAndVariables) {
@@ -442,7 +448,8 @@ TEST(FnEval, ClearErrors) {
   EXPECT_NE(error_of("frobnicate:float(a=1.0)").find("unknown opcode 'frobnicate'"),
             std::string::npos);
   EXPECT_NE(error_of("get_float2('$pos')").find("'$pos' is not available"), std::string::npos);
-  EXPECT_NE(error_of("swizzle1([1.0, 2.0]; 3)").find("component index 3"), std::string::npos);
+  EXPECT_NE(error_of("swizzle1([1.0, 2.0]; 4)").find("component index 4"), std::string::npos);
+  EXPECT_NE(error_of("iswizzle2([1, 2]; [0, -1])").find("component index -1"), std::string::npos);
   EXPECT_NE(error_of("add:float2(1.0, 2.0)").find("declares result type float2"),
             std::string::npos);
   EXPECT_NE(error_of("vector4(1.0, 2.0)").find("do not make 4"), std::string::npos);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "catalog/catalog.h"
 #include "engine/engine.h"
 #include "engine/node_registry.h"
 #include "fn/fn_dynamic.h"
@@ -202,6 +203,38 @@ TEST(FnNodes, ValueProcessorReturnsItsValue) {
   EXPECT_EQ(w->at(0, 0)[0], 0.25f);
   EXPECT_EQ(w->at(0, 0)[1], 0.5f);
   EXPECT_EQ(w->at(0, 0)[2], 0.f);
+}
+
+TEST(FnNodes, ValueProcessorOutputIsAValueNeverQuantised) {
+  const NodeDef* def = Catalog::builtin().find("valueprocessor");
+  ASSERT_NE(def, nullptr);
+  ASSERT_EQ(def->outputs.size(), 1u);
+  EXPECT_TRUE(def->outputs[0].value);
+  Graph g;
+  g.name = "vq";
+  g.base_params["format"].value = int32_t{0};  // 8-bit graph
+  for (int fmt : {0, 1}) {
+    Node vp;
+    vp.id = "vp" + std::to_string(fmt);
+    vp.type = "valueprocessor";
+    vp.params["function"] = fn_param("[2.5, -0.75]");
+    vp.params["format"].value = int32_t{fmt};
+    vp.params["format"].inherit = Inherit::Absolute;
+    g.nodes.push_back(vp);
+  }
+  // An ordinary image output of the same graph is still clamped at 8 bits.
+  g.nodes.push_back(pixel_node("img", "[2.5, -0.75, 0.5, 1.0]"));
+  Engine e;
+  EvalResult r = e.evaluate(g, small());
+  ASSERT_TRUE(r.ok()) << to_string(r.diagnostics);
+  for (const char* id : {"vp0", "vp1"}) {
+    ImagePtr v = r.image(g, id);
+    EXPECT_EQ(v->at(0, 0)[0], 2.5f) << id;
+    EXPECT_EQ(v->at(0, 0)[1], -0.75f) << id;
+  }
+  ImagePtr img = r.image(g, "img");
+  EXPECT_EQ(img->at(0, 0)[0], 1.f);
+  EXPECT_EQ(img->at(0, 0)[1], 0.f);
 }
 
 TEST(FnNodes, BadFunctionsFailTheNodeWithItsField) {
