@@ -32,23 +32,6 @@ using Inputs = std::map<std::string, Image>;
 constexpr float kTau = 6.28318530717958647692f;
 constexpr int kN = 64;
 
-// A binary periodic mask: one disc of radius 9.6 px per 32 px tile.
-Image disc_mask(int n = kN) {
-  return gray_image(n, n, [n](int x, int y) {
-    const int t = n / 2;
-    const float dx = (x % t) - t / 2 + 0.5f, dy = (y % t) - t / 2 + 0.5f;
-    return dx * dx + dy * dy < (t * 0.3f) * (t * 0.3f) ? 1.f : 0.f;
-  });
-}
-// The mask as a premultiplied orange RGBA shape of alpha 0.6.
-Image disc_shape(int n = kN) {
-  const Image m = disc_mask(n);
-  return color_image(n, n, [&m](int x, int y, int k) {
-    const float a = *m.at(x, y);
-    const float rgb[3] = {1.f, 0.5f, 0.1f};
-    return k == 3 ? 0.6f * a : 0.6f * a * rgb[k];
-  });
-}
 // Smooth periodic values in [0.15, 0.85].
 Image smooth_gray(int n = kN) {
   return gray_image(n, n, [n](int x, int y) {
@@ -67,15 +50,6 @@ Image spiky_gray(int n = kN) {
 // A horizontal ramp 0..1 (values (x + 0.5) / n); not periodic.
 Image ramp(int n = kN) {
   return gray_image(n, n, [n](int x, int) { return (x + 0.5f) / n; });
-}
-
-Image shift_wrap(const Image& in, int dx, int dy) {
-  Image out(in.width(), in.height(), in.channels());
-  const int w = in.width(), h = in.height(), c = in.channels();
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int k = 0; k < c; ++k) out.at((x + dx) % w, (y + dy) % h)[k] = in.at(x, y)[k];
-  return out;
 }
 
 struct NodeRun {

@@ -61,23 +61,6 @@ Image pattern_color(int n = kN) {
     return base + 0.2f * std::sin(kTau * (x + k * 13) / n) * std::cos(kTau * (y - k * 7) / n);
   });
 }
-// A binary periodic mask: two discs per tile of 32 px.
-Image disc_mask(int n = kN) {
-  return gray_image(n, n, [n](int x, int y) {
-    const int t = n / 2;
-    const float dx = (x % t) - t / 2 + 0.5f, dy = (y % t) - t / 2 + 0.5f;
-    return dx * dx + dy * dy < (t * 0.3f) * (t * 0.3f) ? 1.f : 0.f;
-  });
-}
-// The same mask as an RGBA shape with alpha 0.6 x mask (premultiplied orange).
-Image disc_shape(int n = kN) {
-  const Image m = disc_mask(n);
-  return color_image(n, n, [&m](int x, int y, int k) {
-    const float a = *m.at(x, y);
-    const float rgb[3] = {1.f, 0.5f, 0.1f};
-    return k == 3 ? 0.6f * a : 0.6f * a * rgb[k];  // semi-transparent, premultiplied
-  });
-}
 // A periodic slope map in [0, 1].
 Image effect_map(int n = kN) {
   return gray_image(n, n, [n](int x, int y) {
