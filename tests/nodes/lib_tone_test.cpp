@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "graph/graph.h"
 #include "sbs/sbs_reader.h"
 #include "support/golden.h"
+#include "support/one_node.h"
 #include "support/test_images.h"
 #include "support/values.h"
 
@@ -65,35 +65,21 @@ struct ToneRun {
   ThreadPool* pool = nullptr;
 
   std::vector<Image> outputs(Diagnostics* diags = nullptr) const {
-    Graph g;
-    g.name = "test";
-    g.base_params["format"] = Param{Value{int32_t{3}}, nullptr, std::nullopt};  // float32
-    EvalOptions opts;
-    Node n;
-    n.id = "n";
-    n.type = type;
-    for (const auto& [slot, img] : inputs) {
-      Node in;
-      in.id = "in_" + slot;
-      in.type = img.channels() == 1 ? "input_grayscale" : "input_color";
-      in.params["identifier"] = Param{Value{slot}, nullptr, std::nullopt};
-      g.nodes.push_back(in);
-      n.inputs[slot] = Connection{in.id, ""};
-      opts.inputs[slot] = std::make_shared<Image>(img);
-    }
-    for (const auto& [name, v] : params) n.params[name] = Param{v, nullptr, std::nullopt};
-    g.nodes.push_back(n);
-    opts.size_log2 = Int2{size_log2, size_log2};
-    opts.seed = seed;
-    opts.pool = pool;
-    Engine engine;
-    EvalResult r = engine.evaluate(g, opts);
+    OneNodeGraph one;
+    one.type = type;
+    one.params = params;
+    one.inputs = inputs;
+    one.size_log2 = size_log2;
+    one.size_from_inputs = false;  // the graph size is size_log2 whatever the inputs' size
+    one.seed = seed;
+    one.pool = pool;
+    const EvalResult r = one.evaluate();
     if (diags) *diags = r.diagnostics;
     if (!diags) {
       EXPECT_TRUE(r.ok()) << type << ": " << to_string(r.diagnostics);
     }
     std::vector<Image> out;
-    const NodeResult& nr = r.nodes.back();
+    const NodeResult& nr = r.nodes.back();  // the node under test is the graph's last
     for (const ImagePtr& p : nr.outputs) out.push_back(p ? *p : Image());
     if (out.empty() && !diags) ADD_FAILURE() << type << " produced no image";
     return out;
