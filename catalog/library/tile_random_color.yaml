@@ -1,0 +1,97 @@
+name: tile_random_color
+kind: library
+package: sbs://pattern_tile_random.sbs
+graph: tile_random_color
+label: Tile Random Color
+category: pattern
+doc: A grid of colour tiles with sliding rows whose cells split at random into smaller rectangles, one pattern each with random size, rotation and colour.
+note: >-
+  The evaluation is ours (Substance's FX-map is not public); it implements the documented
+  behaviour. Row r of an X x Y grid slides along X by r x offset plus offset_random x a random
+  value; each cell then goes through split_multiplier split rounds in which its current
+  rectangle halves with probability split_threshold (auto: across its longer side in UV, ties at
+  random; auto_horizontal: into left and right halves; auto_vertical: top and bottom; random_hv:
+  either), and the pixel follows the half it lies in. Every rectangle holds one pattern: the
+  rectangle minus interstice (times the smallest possible rectangle, or a whole cell) times
+  scale x (1 - scale_random x rand) x (1 - size_random x rand), moved by position_random,
+  rotated (quarter turns, free rotation and its random part), mirrored, and clipped to its
+  rectangle unless the constraints shrink it to fit. Luminance: pattern_color times the
+  parametrisation factor 1 - intensity x (1 - area, width or height in cells), pulled toward a
+  random value by pattern_color_random; added to or maxed with the background. Stamps never
+  overlap, so Designer's add_sub / alpha blend choice reduces to add or max here. Only
+  pattern_color_random appears in the corpus instance; every other identifier, default and enum
+  is [uncertain], taken from the documented parameter labels (Tile Sampler's background_input and
+  pattern_input slot names). Colour variant: pattern_color and background_color are RGBA and
+  pattern_color_random pulls R, G and B toward independent random values [uncertain].
+inputs:
+  - {name: background_input, type: color, doc: "Optional background image (replaces background_color)"}
+  - {name: pattern_input, type: color, doc: "Pattern image (pattern = image)"}
+outputs:
+  - {name: output, type: color, doc: "The tile pattern"}
+params:
+  - {name: x_amount, type: int, default: 10, min: 1, max: 64, hard_min: 1, hard_max: 1024,
+     doc: "Number of cells along X"}
+  - {name: y_amount, type: int, default: 10, min: 1, max: 64, hard_min: 1, hard_max: 1024,
+     doc: "Number of cells (rows) along Y"}
+  - {name: pattern, type: enum, default: brick,
+     enum: [none, image, square, disc, paraboloid, bell, gaussian, thorn, pyramid, brick, gradation,
+            waves, half_bell, ridged_bell, crescent, capsule, cone, gradation_offset],
+     doc: "Pattern stamped in every rectangle (image uses the pattern input)"}
+  - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
+     default: bilinear_mipmap, doc: "Sampling of the pattern input (mipmapping is treated as bilinear)"}
+  - {name: pattern_specific, type: float, default: 0.2, min: 0, max: 1,
+     doc: "Pattern-specific variation: bevel width of brick, ring count of waves, ..."}
+  - {name: pattern_specific_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Random reduction of each rectangle's pattern-specific value (fraction)"}
+  - {name: pattern_rotation, type: enum, enum: [deg0, deg90, deg180, deg270, random_horizontal, random_vertical],
+     default: deg0, doc: "Quarter-turn rotation; random horizontal picks 0 or 180 degrees per rectangle, random vertical 90 or 270"}
+  - {name: pattern_symmetry_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Probability that a rectangle's pattern is mirrored"}
+  - {name: pattern_symmetry_random_mode, type: enum, enum: [both, horizontal, vertical], default: both,
+     doc: "Which mirrors the random symmetry may apply"}
+  - {name: split_mode, type: enum, enum: [none, auto, auto_horizontal, auto_vertical, random_hv], default: auto,
+     doc: "How rectangles split: not at all, across their longer side, always into left/right or top/bottom halves, or at random"}
+  - {name: split_threshold, type: float, default: 0.5, min: 0, max: 1,
+     doc: "Probability that a rectangle splits at each split round"}
+  - {name: split_multiplier, type: int, default: 2, min: 0, max: 10, hard_min: 0, hard_max: 10,
+     doc: "Number of split rounds (the smallest rectangle is 1 / 2^this of a cell)"}
+  - {name: size_random, type: float2, default: [0, 0], min: 0, max: 1,
+     doc: "Random reduction of each pattern's width and height (fraction)"}
+  - {name: interstice_mode, type: enum, enum: [relative_to_smallest, relative_to_largest], default: relative_to_smallest,
+     doc: "Whether the gap is a fraction of the smallest possible rectangle or of a whole cell"}
+  - {name: interstice, type: float, default: 0, min: 0, max: 1,
+     doc: "Gap between neighbouring patterns"}
+  - {name: scale, type: float, default: 1, min: 0, max: 1,
+     doc: "Scale of every pattern in its rectangle"}
+  - {name: scale_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Random reduction of each pattern's scale (fraction)"}
+  - {name: rotation, type: float, default: 0, min: 0, max: 1,
+     doc: "Free rotation of every pattern, in turns"}
+  - {name: rotation_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Random rotation of each pattern, up to plus or minus this many turns"}
+  - {name: rotation_constraint, type: bool, default: false,
+     doc: "Shrinks rotated patterns so they stay inside their rectangle (else they are clipped)"}
+  - {name: offset, type: float, default: 0, min: 0, max: 1,
+     doc: "Row r slides along X by r times this many cells"}
+  - {name: offset_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Random extra slide of each row, up to plus or minus this many cells"}
+  - {name: position_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Random move of each pattern, up to this fraction of half its rectangle per axis"}
+  - {name: position_random_constraint, type: bool, default: false,
+     doc: "Shrinks moved patterns so they stay inside their rectangle (else they are clipped)"}
+  - {name: pattern_color, type: float4, default: [1, 1, 1, 1], min: 0, max: 1,
+     doc: "Colour of the patterns (RGBA)"}
+  - {name: pattern_color_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Pulls each rectangle's R, G and B toward random values (1: fully random colours)"}
+  - {name: color_parametrization, type: enum, enum: [none, area, size_x, size_y], default: none,
+     doc: "Makes the luminance follow the rectangle's area, width or height (in cells)"}
+  - {name: color_parametrization_intensity, type: float, default: 1, min: 0, max: 1,
+     doc: "Strength of the parametrisation: factor 1 - this x (1 - area or size)"}
+  - {name: background_color, type: float4, default: [0, 0, 0, 1], min: 0, max: 1,
+     doc: "Background colour when no background input is connected"}
+  - {name: blending_mode, type: enum, enum: [add, max], default: add,
+     doc: "How patterns combine with the background: add or max"}
+  - {name: mask_random, type: float, default: 0, min: 0, max: 1,
+     doc: "Fraction of rectangles hidden at random"}
+  - {name: mask_invert, type: bool, default: false,
+     doc: "Swaps the hidden and shown rectangles of the random mask"}
