@@ -96,17 +96,106 @@ std::vector<Value> alternatives(const ParamDef& p) {
 }
 
 // Parameters that act only in a context the defaults do not give: the audit sets `context`
-// (on top of the defaults) for both the reference and the changed run.
+// (on top of the defaults; `tiling` >= 0 also sets the graph's tiling) for both the reference
+// and the changed run, for each node in `nodes` (a family's colour and grayscale variants).
 struct Context {
-  const char* node;
+  std::vector<std::string> nodes;
   const char* param;
   std::map<std::string, Value> context;
   const char* why;
+  int tiling = -1;
 };
 
+Value vi(int v) {
+  return Value{int32_t(v)};
+}
+Value vf(float v) {
+  return Value{v};
+}
+Value vb(bool v) {
+  return Value{v};
+}
+Value vf2(float x, float y) {
+  return Value{Float2{x, y}};
+}
+
 const std::vector<Context>& contexts() {
-  static const std::vector<Context> c = {};
+  static const std::vector<std::string> mirror = {"mirror", "mirror_grayscale"},
+                                        skew = {"skew", "skew_grayscale"},
+                                        non_square = {"non_square_transform",
+                                                      "non_square_transform_grayscale",
+                                                      "non_square_transform_greyscale"},
+                                        quad = {"quad_transform", "quad_transform_grayscale"},
+                                        safe = {"safe_transform", "safe_transform_grayscale"},
+                                        trapezoid = {"trapezoid_transform",
+                                                     "trapezoid_transform_grayscale"};
+  static const std::vector<Context> c = {
+      // Transforms: at the defaults most of them are the identity mapping.
+      {mirror, "corner_type", {{"mirror_type", vi(2)}}, "picks the quadrant of the corner mode"},
+      {mirror, "axis_y", {{"mirror_type", vi(1)}}, "the axis of the Y mode"},
+      {mirror, "invert_y", {{"mirror_type", vi(1)}}, "swaps the kept side of the Y mode"},
+      {skew, "Axis", {{"Amount", vf(0.3f)}}, "no shear at Amount 0"},
+      {skew, "Align", {{"Amount", vf(0.3f)}}, "no shear at Amount 0"},
+      {non_square,
+       "tile_mode",
+       {{"tile", Value{Int2{1, 2}}}},
+       "manual differs from automatic only when the y count differs from the x count (on a "
+       "square image)"},
+      {non_square,
+       "tile_safe_rotation",
+       {{"rotation", vf(0.1f)}},
+       "snaps only angles that are not already quarter turns"},
+      {non_square,
+       "background_color",
+       {{"tile_safe_rotation", vb(false)}, {"rotation", vf(0.125f)}},
+       "shows only where a rotation uncovers the untiled image's outside",
+       0},
+      {quad,
+       "enable_tiling",
+       {{"p11", vf2(0.6f, 0.7f)}},
+       "repeats the input only outside a quad that does not cover the image"},
+      {quad,
+       "sampling",
+       {{"p11", vf2(0.6f, 0.7f)}},
+       "nearest equals bilinear on the identity mapping (pixel centres map to pixel centres)"},
+      {quad, "background_color", {{"p11", vf2(0.6f, 0.7f)}}, "shows only outside the quad"},
+      {safe,
+       "tile_safe_rotation",
+       {{"rotation", vf(0.1f)}},
+       "snaps only angles that are not already eighths of a turn"},
+      {safe,
+       "mipmapmode",
+       {{"manualmiplevel", vi(2)}},
+       "auto picks level 0 at tile 1, as the manual level 0 does"},
+      {safe, "manualmiplevel", {{"mipmapmode", vi(1)}}, "read only in the manual mip mode"},
+      {trapezoid,
+       "sampling",
+       {{"top_stretch", vf(0.5f)}},
+       "nearest equals bilinear on the identity mapping"},
+      {trapezoid,
+       "background_color",
+       {{"top_stretch", vf(-0.5f)}},
+       "shows only beside rows narrowed by a negative stretch"},
+      {{"shape_mapper"}, "segments", {{"shape", vi(1)}}, "sides of the polygon shape only"},
+      {{"shape_mapper"},
+       "rotation",
+       {{"pattern_amount", vi(5)}},
+       "the swept quarter and half turns move the default 12 copies by whole copies"},
+  };
   return c;
+}
+
+// Parameters we parse but do not honour (the node's catalog note says [not implemented]): they
+// must stay inert; one that starts changing the output fails until moved out of this table.
+struct NotImplemented {
+  std::vector<std::string> nodes;
+  const char* param;
+  const char* why;
+};
+
+const std::vector<NotImplemented>& not_implemented() {
+  static const std::vector<NotImplemented> t = {};
+  return t;
 }
 
 // Parameters the audit found inert and that are not explained yet: each is a bug to fix, a
@@ -126,36 +215,24 @@ const std::map<std::string, std::set<std::string>>& untriaged() {
       {"histogram_scan", {"Contrast"}},
       {"make_it_tile_patch", {"Background_color"}},
       {"make_it_tile_patch_grayscale", {"Background_color"}},
-      {"mirror", {"corner_type", "axis_y", "invert_y"}},
-      {"mirror_grayscale", {"corner_type", "axis_y", "invert_y"}},
       {"moisture_noise", {"pattern_angle", "pattern_angle_random"}},
       {"multi_directional_warp_color", {"warp_angle"}},
       {"multi_directional_warp_grayscale", {"warp_angle"}},
       {"multi_switch", {"input_number"}},
       {"multi_switch_grayscale", {"input_number"}},
-      {"non_square_transform", {"tile_mode", "tile_safe_rotation", "background_color"}},
-      {"non_square_transform_grayscale", {"tile_mode", "tile_safe_rotation", "background_color"}},
-      {"non_square_transform_greyscale", {"tile_mode", "tile_safe_rotation", "background_color"}},
       {"normal_color", {"Invert_Y", "Direction"}},
       {"normal_vector_rotation", {"normal_format"}},
       {"pbr_base_material",
        {"diffuse_color", "specular", "glossiness", "glossiness_grunge_amount", "grunge_tiling",
         "grunge_custom_input", "normal_from_height_intensity", "height_range", "user_diffuse",
         "user_specular", "user_glossiness"}},
-      {"quad_transform", {"enable_tiling", "sampling", "background_color"}},
-      {"quad_transform_grayscale", {"enable_tiling", "sampling", "background_color"}},
       {"quantize_grayscale_2", {"slope_curve"}},
       {"replace_color_range", {"SourceRange", "threshold"}},
-      {"safe_transform", {"tile_safe_rotation", "mipmapmode", "manualmiplevel"}},
-      {"safe_transform_grayscale", {"tile_safe_rotation", "mipmapmode", "manualmiplevel"}},
       {"shape", {"Pattern_Specific", "Angle"}},
       {"shape_drop_shadow_grayscale", {"input_is_premult"}},
       {"shape_glow_color", {"pre_multiply_output", "spread"}},
       {"shape_glow_grayscale", {"input_is_premult"}},
-      {"shape_mapper", {"segments", "rotation"}},
       {"shape_stroke", {"width", "opacity", "outline_color"}},
-      {"skew", {"Axis", "Align"}},
-      {"skew_grayscale", {"Axis", "Align"}},
       {"splatter", {"Pan_X", "Pan_Y", "Disorder_Angle", "Disorder_Random"}},
       {"splatter_color", {"Pan_X", "Pan_Y", "Disorder_Angle", "Disorder_Random"}},
       {"tile_generator",
@@ -226,15 +303,14 @@ const std::map<std::string, std::set<std::string>>& untriaged() {
         "color_parametrization_affect",
         "background_color",
         "reverse_rendering_order"}},
-      {"trapezoid_transform", {"sampling", "background_color"}},
-      {"trapezoid_transform_grayscale", {"sampling", "background_color"}},
   };
   return t;
 }
 
 struct Audit {
   int params = 0, swept = 0;
-  std::vector<std::string> dead;  // "param (type)" that changed nothing
+  std::vector<std::string> dead;         // swept parameters that changed nothing
+  std::vector<std::string> swept_names;  // every swept parameter
   std::string error;
 };
 
@@ -284,8 +360,9 @@ Audit audit(const NodeDef& def) {
     OneNodeGraph ctx = base;
     std::vector<ImagePtr> ref = reference;
     for (const Context& c : contexts())
-      if (def.name == c.node && p.name == c.param) {
+      if (p.name == c.param && std::ranges::find(c.nodes, def.name) != c.nodes.end()) {
         for (const auto& [k, v] : c.context) ctx.params[k] = v;
+        if (c.tiling >= 0) ctx.tiling = c.tiling;
         if (std::string e = run(ctx, ref); !e.empty()) {
           a.error = p.name + " context: " + e;
           return a;
@@ -294,6 +371,7 @@ Audit audit(const NodeDef& def) {
     const std::vector<Value> alts = alternatives(p);
     if (alts.empty()) continue;
     ++a.swept;
+    a.swept_names.push_back(p.name);
     bool changed = false;
     for (const Value& v : alts) {
       OneNodeGraph g = ctx;
@@ -330,14 +408,19 @@ TEST_P(LibParamAudit, EveryParameterChangesAnOutput) {
   ASSERT_TRUE(a.error.empty()) << def->name << ": " << a.error;
   std::set<std::string> listed;
   if (auto it = untriaged().find(def->name); it != untriaged().end()) listed = it->second;
+  std::set<std::string> unimplemented;
+  for (const NotImplemented& n : not_implemented())
+    if (std::ranges::find(n.nodes, def->name) != n.nodes.end()) unimplemented.insert(n.param);
   std::string dead, stale;
   for (const std::string& d : a.dead)
-    if (!listed.erase(d)) dead += " " + d;
+    if (!listed.erase(d) && !unimplemented.erase(d)) dead += " " + d;
   for (const std::string& l : listed) stale += " " + l;
+  for (const std::string& l : unimplemented)
+    if (std::ranges::find(a.swept_names, l) != a.swept_names.end()) stale += " " + l;
   EXPECT_TRUE(dead.empty()) << def->name << ": swept parameters that change no output:" << dead;
   EXPECT_TRUE(stale.empty()) << def->name
                              << ": listed as inert but now change the output (remove them "
-                                "from untriaged()):"
+                                "from untriaged() or not_implemented()):"
                              << stale;
 }
 
