@@ -213,6 +213,44 @@ bool png_encode_raw(const Image& img, int bits, std::string& out, char* error) {
   return true;
 }
 
+bool png_encode_xrgb32(const unsigned char* data, int width, int height, int stride,
+                       std::string& out, char* error) {
+  PngWriteState state{&out};
+  std::vector<png_byte> row(static_cast<size_t>(width) * 3);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, error, png_error_fn, png_warning_fn);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, &state, png_write_fn, png_flush_fn);
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* src = data + static_cast<size_t>(y) * stride;
+    for (int x = 0; x < width; ++x) {
+      uint32_t v;
+      std::memcpy(&v, src + 4 * static_cast<size_t>(x), 4);
+      row[3 * x + 0] = static_cast<png_byte>((v >> 16) & 0xff);
+      row[3 * x + 1] = static_cast<png_byte>((v >> 8) & 0xff);
+      row[3 * x + 2] = static_cast<png_byte>(v & 0xff);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
 void check_writable(const fs::path& path, const Image& img) {
   if (img.empty() || img.width() <= 0 || img.height() <= 0)
     image_error(path.string(), "cannot write an empty image");
@@ -342,6 +380,16 @@ std::string encode_png(const Image& img, PngBits bits) {
   std::string out;
   char error[256] = {};
   if (!png_encode_raw(img, static_cast<int>(bits), out, error))
+    throw InternalError(std::string("PNG encoding failed: ") + error);
+  return out;
+}
+
+std::string encode_png_xrgb32(const unsigned char* data, int width, int height, int stride) {
+  if (!data || width <= 0 || height <= 0 || stride < 4 * width)
+    throw InternalError("encode_png_xrgb32: bad image layout");
+  std::string out;
+  char error[256] = {};
+  if (!png_encode_xrgb32(data, width, height, stride, out, error))
     throw InternalError(std::string("PNG encoding failed: ") + error);
   return out;
 }

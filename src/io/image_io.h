@@ -22,4 +22,10 @@ void write_image(const std::filesystem::path& path, const Image& img,
 std::string encode_png(const Image& img, PngBits bits = PngBits::Eight);
 Image decode_png(const std::string& bytes, const std::string& name_for_errors = "<memory>");
 
+// An 8-bit RGB PNG from rows of 32-bit words 0xXXRRGGBB (Cairo's RGB24 surfaces; the high
+// byte is ignored), `stride` bytes apart. Fast settings for pictures made once per synthesis
+// step: zlib level 1 and no row filtering (about 5x faster than adaptive filtering at the
+// default level, files about 20% larger).
+std::string encode_png_xrgb32(const unsigned char* data, int width, int height, int stride);
+
 }  // namespace mm

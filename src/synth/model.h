@@ -34,6 +34,9 @@ struct NodeState {
   std::string type;         // catalog name
   std::vector<bool> color;  // per output of the node: colour (true) or grayscale (false)
   ImagePtr preview;         // 140² RGBA preview of its first output (null if none)
+  // The preview's PNG data URI, encoded once when the node is accepted so that a prompt does
+  // not re-encode every preview at every step (null: the prompt encodes `preview` itself).
+  std::shared_ptr<const std::string> preview_uri;
 };
 
 struct GenerationContext {

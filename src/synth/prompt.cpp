@@ -92,23 +92,6 @@ std::string graph_header(const Graph& g) {
   return "graph: " + (g.name.empty() ? std::string("material") : g.name);
 }
 
-std::string graph_picture_png(const GenerationContext& ctx, const Catalog& catalog,
-                              int max_tokens) {
-  VizGraph vg = viz_graph(*ctx.graph, catalog, nullptr, 0);
-  for (size_t i = 0; i < vg.nodes.size(); ++i) {
-    const NodeState& s = ctx.nodes[i];
-    vg.nodes[i].preview = s.preview;
-    for (size_t k = 0; k < vg.nodes[i].outputs.size() && k < s.color.size(); ++k)
-      vg.nodes[i].outputs[k].color = s.color[k];
-  }
-  VizStyle style;
-  const VizLayout layout = layout_graph(vg, style);
-  VizDrawOptions d;
-  d.max_tokens = max_tokens;
-  d.format = VizFormat::Png;
-  return draw_graph(vg, layout, style, d).bytes;
-}
-
 // The part of a text that follows `header` + "\n"; UserError when it does not start so.
 std::string after_header(const std::string& text, const std::string& header) {
   if (text.rfind(header + "\n", 0) != 0)
@@ -135,6 +118,25 @@ std::string graph_name_of(const std::string& header_line) {
 }
 
 }  // namespace
+
+std::string graph_prompt_picture(const GenerationContext& ctx, const Catalog& catalog,
+                                 int max_tokens) {
+  check_context(ctx);
+  VizGraph vg = viz_graph(*ctx.graph, catalog, nullptr, 0);
+  for (size_t i = 0; i < vg.nodes.size(); ++i) {
+    const NodeState& s = ctx.nodes[i];
+    vg.nodes[i].preview = s.preview;
+    for (size_t k = 0; k < vg.nodes[i].outputs.size() && k < s.color.size(); ++k)
+      vg.nodes[i].outputs[k].color = s.color[k];
+  }
+  VizStyle style;
+  const VizLayout layout = layout_graph(vg, style);
+  VizDrawOptions d;
+  d.max_tokens = max_tokens;
+  d.format = VizFormat::Png;
+  d.fast_png = true;  // drawn at every step of a graph-mode search
+  return draw_graph(vg, layout, style, d).bytes;
+}
 
 std::string prompt_system_text(PromptMode mode) {
   return std::string(kPromptVersion) + " mode=" + prompt_mode_name(mode) +
@@ -183,8 +185,10 @@ nlohmann::json build_prompt_messages(const GenerationContext& ctx, const Catalog
       content.push_back(text_part(std::string(kMixedText) + "\n" + graph_header(g)));
       for (size_t i = 0; i < g.nodes.size(); ++i) {
         content.push_back(text_part(mixed_node_line(g.nodes[i], ctx.nodes[i], catalog)));
-        if (ctx.nodes[i].preview)
-          content.push_back(image_part(png_data_uri(*ctx.nodes[i].preview)));
+        const NodeState& ns = ctx.nodes[i];
+        if (ns.preview)
+          content.push_back(
+              image_part(ns.preview_uri ? *ns.preview_uri : png_data_uri(*ns.preview)));
       }
       break;
     case PromptMode::Graph: {
@@ -194,7 +198,7 @@ nlohmann::json build_prompt_messages(const GenerationContext& ctx, const Catalog
       content.push_back(text_part(list));
       if (!g.nodes.empty())
         content.push_back(image_part(
-            png_data_uri_from_bytes(graph_picture_png(ctx, catalog, options.graph_max_tokens))));
+            png_data_uri_from_bytes(graph_prompt_picture(ctx, catalog, options.graph_max_tokens))));
       break;
     }
   }

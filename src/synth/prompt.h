@@ -41,6 +41,12 @@ nlohmann::json build_training_example(const GenerationContext& ctx, const std::s
 std::string build_prompt_text(const GenerationContext& ctx,
                               const Catalog& catalog = Catalog::builtin());
 
+// Graph mode's picture of ctx.graph as PNG bytes: node boxes with the NodeStates' previews and
+// gray/colour ports, within `max_tokens` vision tokens (drawn at every step of a search).
+std::string graph_prompt_picture(const GenerationContext& ctx,
+                                 const Catalog& catalog = Catalog::builtin(),
+                                 int max_tokens = kDefaultMaxTokens);
+
 // The system message's text for a mode (version line + instructions).
 std::string prompt_system_text(PromptMode mode);
 

@@ -12,6 +12,7 @@
 #include "graph/validate.h"
 #include "render/pbr.h"
 #include "render/preview.h"
+#include "synth/prompt.h"
 #include "synth/repair.h"
 
 namespace mm {
@@ -180,7 +181,10 @@ class Search {
     ctx.graph = &s.graph;
     ctx.nodes = s.nodes;
     if (!with_previews)
-      for (auto& ns : ctx.nodes) ns.preview.reset();
+      for (auto& ns : ctx.nodes) {
+        ns.preview.reset();
+        ns.preview_uri.reset();
+      }
     if (o_.grammar) ctx.grammar_gbnf = o_.grammar(ctx);
     SampleOptions so;
     so.n = n;
@@ -313,8 +317,12 @@ class Search {
       ns.type = n.type;
       for (const auto& img : er.nodes[i].outputs) ns.color.push_back(img && img->channels() == 4);
       // Previews only where the prompt shows them (mixed and graph modes).
-      if (o_.mode != PromptMode::Text && er.nodes[i].outputs[0])
+      if (o_.mode != PromptMode::Text && er.nodes[i].outputs[0]) {
         ns.preview = std::make_shared<Image>(make_preview(*er.nodes[i].outputs[0], kPreviewSize));
+        // Mixed prompts show every preview as a data URI: encode each once, here.
+        if (o_.mode == PromptMode::Mixed)
+          ns.preview_uri = std::make_shared<const std::string>(png_data_uri(*ns.preview));
+      }
       next.nodes.push_back(std::move(ns));
       next.images.push_back(er.nodes[i].outputs[0]);
       a.node_text += write_compact_node(n, cat_);

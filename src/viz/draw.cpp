@@ -9,6 +9,8 @@
 #include <memory>
 
 #include "core/diagnostic.h"
+#include "io/image_io.h"
+#include "render/preview.h"
 #include "viz/fonts.h"
 
 namespace mm {
@@ -83,9 +85,9 @@ cairo_surface_t* image_surface(const Image& img) {
   cairo_surface_flush(s);
   unsigned char* data = cairo_image_surface_get_data(s);
   const int stride = cairo_image_surface_get_stride(s);
-  auto q = [](float v) {
+  auto q = [](float v) {  // v * 255 rounded (v clamped to [0, 1], so + 0.5 truncates right)
     v = std::clamp(v, 0.f, 1.f);
-    return static_cast<uint32_t>(std::lround(v * 255.f));
+    return static_cast<uint32_t>(v * 255.f + 0.5f);
   };
   for (int y = 0; y < img.height(); ++y) {
     uint32_t* row = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * stride);
@@ -153,12 +155,23 @@ void draw_node(cairo_t* cr, const VizNode& n, const VizBox& b, const VizStyle& s
   if (st.preview_size > 0) {
     const double px = b.x + (b.w - st.preview_size) / 2, py = y + st.preview_pad;
     if (n.preview && !n.preview->empty()) {
-      cairo_surface_t* s = image_surface(*n.preview);
+      // A picture scaled down to its token budget shows the preview at fewer device pixels
+      // than it has: area-average it to that size first, so Cairo only resamples near 1:1
+      // (its filtered downscaling of every preview dominated drawing a large graph). SVG
+      // keeps the full previews, which a viewer may zoom into.
+      double dw = st.preview_size, dh = st.preview_size;
+      cairo_user_to_device_distance(cr, &dw, &dh);
+      const int side = std::max(1, static_cast<int>(std::ceil(std::max(dw, dh))));
+      const bool raster = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE;
+      const bool shrink = raster && (side < n.preview->width() || side < n.preview->height());
+      const Image small = shrink ? box_resize(*n.preview, side, side) : Image();
+      const Image& shown = shrink ? small : *n.preview;
+      cairo_surface_t* s = image_surface(shown);
       cairo_save(cr);
       cairo_rectangle(cr, px, py, st.preview_size, st.preview_size);
       cairo_clip(cr);
       cairo_translate(cr, px, py);
-      cairo_scale(cr, st.preview_size / n.preview->width(), st.preview_size / n.preview->height());
+      cairo_scale(cr, st.preview_size / shown.width(), st.preview_size / shown.height());
       cairo_set_source_surface(cr, s, 0, 0);
       cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
       cairo_paint(cr);
@@ -309,7 +322,12 @@ VizPicture draw_graph(const VizGraph& g, const VizLayout& layout, const VizStyle
   cairo_t* cr = cairo_create(surface);
   draw_all(cr, g, layout, style, p.scale);
   cairo_destroy(cr);
-  if (options.format == VizFormat::Png) {
+  if (options.format == VizFormat::Png && options.fast_png) {
+    cairo_surface_flush(surface);
+    if (cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS)
+      p.bytes = encode_png_xrgb32(cairo_image_surface_get_data(surface), p.width, p.height,
+                                  cairo_image_surface_get_stride(surface));
+  } else if (options.format == VizFormat::Png) {
     cairo_surface_flush(surface);
     cairo_surface_write_to_png_stream(surface, append_bytes, &p.bytes);
   } else {

@@ -17,6 +17,9 @@ enum class VizFormat { Png, Svg };
 struct VizDrawOptions {
   int max_tokens = kDefaultMaxTokens;  // width * height <= max_tokens * 784 after downscaling
   VizFormat format = VizFormat::Png;
+  // PNG only: zlib level 1 without row filters (encode_png_xrgb32), for pictures drawn once
+  // per synthesis step; false: Cairo's own writer (smaller files).
+  bool fast_png = false;
 };
 
 struct VizPicture {

@@ -118,6 +118,7 @@ VizPicture graph_picture(const Graph& g, const Catalog& catalog, const EvalResul
   VizDrawOptions d;
   d.max_tokens = options.max_tokens;
   d.format = options.format;
+  d.fast_png = options.fast_png;
   return draw_graph(vg, layout, style, d);
 }
 

@@ -23,7 +23,8 @@ VizGraph viz_graph(const Graph& g, const Catalog& catalog, const EvalResult* res
 struct GraphPictureOptions {
   int max_tokens = kDefaultMaxTokens;
   VizFormat format = VizFormat::Png;
-  bool previews = true;  // false: boxes without the preview area
+  bool previews = true;   // false: boxes without the preview area
+  bool fast_png = false;  // VizDrawOptions::fast_png
 };
 
 // Lays out and draws `g` (previews from `result`, which may be null).

@@ -8,6 +8,8 @@
 #include "engine/engine.h"
 #include "eval/image_distance.h"
 #include "render/pbr.h"
+#include "render/preview.h"
+#include "synth/prompt.h"
 #include "synth/replay_model.h"
 #include "synth/search_log.h"
 
@@ -65,6 +67,47 @@ TEST(Search, ReplaysACleanMaterialWithIncrementalExecution) {
     }
   EXPECT_EQ(accepted, 10);
   EXPECT_EQ(r.stats.executed_nodes, 10);
+}
+
+// Records what the model is shown: per call the first node's preview and cached data URI.
+class ShownModel : public ReplayModel {
+ public:
+  using ReplayModel::ReplayModel;
+  std::vector<Candidate> next_nodes(const GenerationContext& ctx,
+                                    const SampleOptions& options) override {
+    if (!ctx.nodes.empty()) {
+      first_previews.push_back(ctx.nodes[0].preview);
+      first_uris.push_back(ctx.nodes[0].preview_uri);
+    }
+    last = ctx.nodes;
+    return ReplayModel::next_nodes(ctx, options);
+  }
+  std::vector<ImagePtr> first_previews;
+  std::vector<std::shared_ptr<const std::string>> first_uris;
+  std::vector<NodeState> last;
+};
+
+TEST(Search, PreviewsPerModeAndTheirDataUrisAreEncodedOnce) {
+  for (PromptMode mode : {PromptMode::Text, PromptMode::Mixed, PromptMode::Graph}) {
+    ShownModel model(small());
+    SearchOptions o = fast_options();
+    o.mode = mode;
+    ASSERT_TRUE(run_search(model, o).valid) << prompt_mode_name(mode);
+    ASSERT_EQ(model.last.size(), 10u);
+    ASSERT_GE(model.first_uris.size(), 2u);
+    for (const NodeState& ns : model.last) {
+      EXPECT_EQ(bool(ns.preview), mode != PromptMode::Text) << ns.id;
+      // Only mixed prompts show previews as data URIs; the search encodes them.
+      ASSERT_EQ(bool(ns.preview_uri), mode == PromptMode::Mixed) << ns.id;
+      if (ns.preview_uri) {
+        EXPECT_EQ(ns.preview->width(), kPreviewSize);
+        EXPECT_EQ(*ns.preview_uri, png_data_uri(*ns.preview)) << ns.id;
+      }
+    }
+    // The same encoded string is handed to every later call, not a fresh encoding.
+    EXPECT_EQ(model.first_uris.front(), model.first_uris.back());
+    EXPECT_EQ(model.first_previews.front(), model.first_previews.back());
+  }
 }
 
 TEST(Search, RejectsGarbageAndResamples) {

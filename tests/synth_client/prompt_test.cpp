@@ -2,6 +2,7 @@
 // data URIs within the budgets, and parse_prompt recovering what a model needs.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 
 #include "compact/compact.h"
@@ -10,6 +11,8 @@
 #include "io/image_io.h"
 #include "support/test_images.h"
 #include "synth/prompt.h"
+#include "viz/draw.h"
+#include "viz/layout.h"
 
 namespace mm {
 namespace {
@@ -145,6 +148,50 @@ TEST(Prompt, GraphModePictureWithinBudgetAndIdList) {
   const ParsedPrompt ps = parse_prompt(
       build_prompt_messages(f.ctx(PromptMode::Graph, false), Catalog::builtin(), small));
   EXPECT_LE(ps.graph_picture->width() * ps.graph_picture->height(), 256 * kVisionTokenPixels);
+}
+
+TEST(Prompt, GraphPictureFastPngHasCairosPixels) {
+  // The prompt's picture is encoded by encode_png_xrgb32 (fast zlib settings): the same pixels
+  // as Cairo's own PNG writer and as the raster drawing.
+  const Fixture f = make_fixture();
+  VizGraph vg;
+  for (size_t i = 0; i < f.states.size(); ++i) {
+    VizNode n;
+    n.title = f.states[i].type;
+    n.subtitle = f.states[i].id;
+    n.outputs = {{"output", bool(f.states[i].color[0])}};
+    n.preview = f.states[i].preview;
+    vg.nodes.push_back(std::move(n));
+  }
+  // A solid orange first preview shows the channel order.
+  vg.nodes[0].preview = std::make_shared<Image>(test::color_image(140, 140, [](int, int, int k) {
+    return std::array<float, 4>{0.9f, 0.4f, 0.1f, 1.f}[k];
+  }));
+  const VizStyle style;
+  const VizLayout l = layout_graph(vg, style);
+  VizDrawOptions slow, fast;
+  fast.fast_png = true;
+  const Image a = decode_png(draw_graph(vg, l, style, slow).bytes);
+  const Image b = decode_png(draw_graph(vg, l, style, fast).bytes);
+  const Image raster = draw_graph_image(vg, l, style);
+  ASSERT_EQ(a.width(), b.width());
+  ASSERT_EQ(a.height(), b.height());
+  ASSERT_EQ(raster.width(), b.width());
+  size_t differ_cairo = 0, differ_raster = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      for (int k = 0; k < 4; ++k) {
+        differ_cairo += a.at(x, y)[k] != b.at(x, y)[k];
+        differ_raster += std::abs(raster.at(x, y)[k] - b.at(x, y)[k]) > 1e-6f;
+      }
+  EXPECT_EQ(differ_cairo, 0u);
+  EXPECT_EQ(differ_raster, 0u);
+  const VizBox& box = l.boxes[0];
+  const int px = static_cast<int>(box.x + box.w / 2);
+  const int py = static_cast<int>(box.y + style.title_height + style.preview_pad + 70);
+  EXPECT_NEAR(b.at(px, py)[0], 0.9f, 0.6f / 255);
+  EXPECT_NEAR(b.at(px, py)[1], 0.4f, 0.6f / 255);
+  EXPECT_NEAR(b.at(px, py)[2], 0.1f, 0.6f / 255);
 }
 
 TEST(Prompt, EmptyGraphTrainingExampleAndCompletionString) {
