@@ -13,7 +13,9 @@ fi
 out="$root/docs/corpus_execution.md"
 tmp="$(mktemp "$root/docs/.corpus_execution.XXXXXX")"
 trap 'rm -f "$tmp"' EXIT
-"$bin" coverage "$corpus" > "$tmp"
+# The corpus root is the package path: dependencies on compiled packages (X.sbsar) resolve to
+# their source X.sbs where the corpus has it.
+"$bin" coverage "$corpus" --package-path "$corpus" > "$tmp"
 chmod 644 "$tmp"
 mv "$tmp" "$out"
 trap - EXIT

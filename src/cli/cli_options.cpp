@@ -185,6 +185,15 @@ const std::vector<CliOption>& build_table() {
          o.contact_sheet = v;
        }},
 
+      {{"--package-path"},
+       "DIR",
+       "a folder searched (recursively) for the source X.sbs of a dependency on X.sbsar or on a "
+       "missing X.sbs (exact file name; two matches are an error); repeatable",
+       {"prep", "coverage"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --package-path: empty path");
+         o.package_paths.push_back(v);
+       }},
       {{"--exclude-split"},
        "FILE",
        "a split file (materials/split.yaml) whose held-out materials are never trained on",

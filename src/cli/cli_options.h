@@ -49,6 +49,9 @@ struct CliOptions {
   // diff
   DiffThresholds diff;
 
+  // prep, coverage
+  std::vector<std::string> package_paths;  // --package-path DIR, repeatable
+
   // train
   std::string exclude_split;  // --exclude-split FILE
 

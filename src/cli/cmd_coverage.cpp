@@ -13,6 +13,7 @@ int run_coverage_cmd(const CliOptions& o) {
   if (o.positional.empty()) throw UsageError("coverage takes one or more .sbs files or folders");
   CoverageOptions opts;
   for (const auto& p : o.positional) opts.inputs.emplace_back(p);
+  for (const auto& p : o.package_paths) opts.package_paths.emplace_back(p);
   const bool show = cli::progress_enabled(o.quiet);
   if (show) opts.progress = [](const std::string& line) { cli::progress(true, line); };
   CoverageReport r = run_coverage(opts);
@@ -34,7 +35,9 @@ Subcommand make_coverage() {
       "prints per file and graph whether it executes completely and otherwise the first "
       "reason, a summary, the missing node types by instances, and how many pixel processors, "
       "value processors and FX-maps execute. The page is deterministic; scripts/coverage.sh "
-      "writes it to docs/corpus_execution.md.";
+      "writes it to docs/corpus_execution.md with --package-path set to the corpus root, so "
+      "dependencies on compiled packages (X.sbsar) whose source X.sbs is in the corpus "
+      "resolve.";
   c.example = "multimat coverage ../shared/corpus/sbs > /tmp/corpus_execution.md";
   c.run = run_coverage_cmd;
   return c;

@@ -13,6 +13,7 @@ int run_prep_cmd(const CliOptions& o) {
   if (o.output.empty()) throw UsageError("prep needs an output folder: -o DIR");
   PrepOptions opts;
   for (const auto& p : o.positional) opts.inputs.emplace_back(p);
+  for (const auto& p : o.package_paths) opts.package_paths.emplace_back(p);
   opts.out_dir = o.output;
   PrepReport r = run_prep(opts);
   if (!o.quiet)

@@ -17,9 +17,11 @@
 #include "catalog/catalog.h"
 #include "core/diagnostic.h"
 #include "core/thread_pool.h"
+#include "dataset/package_set.h"
 #include "dataset/prep.h"
 #include "engine/engine.h"
 #include "engine/node_registry.h"
+#include "fn/fn_typecheck.h"
 #include "graph/validate.h"
 #include "sbs/sbs_reader.h"
 
@@ -27,37 +29,6 @@ namespace mm {
 namespace fs = std::filesystem;
 
 namespace {
-
-// .sbs files of the inputs, each with the name shown in the tables (relative to the folder it
-// was found in, or the file name).
-struct InputFile {
-  fs::path path;
-  std::string shown;
-};
-
-std::vector<InputFile> collect(const std::vector<fs::path>& inputs, std::vector<fs::path>& roots) {
-  std::map<std::string, fs::path> files;
-  for (const auto& in : inputs) {
-    std::error_code ec;
-    if (fs::is_directory(in, ec)) {
-      roots.push_back(fs::absolute(in).lexically_normal());
-      for (auto it = fs::recursive_directory_iterator(in, ec); !ec && it != fs::end(it);
-           it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".sbs")
-          files.emplace(it->path().lexically_relative(in).generic_string(),
-                        it->path().lexically_normal());
-      if (ec) throw UserError("", "", "cannot list folder '" + in.string() + "': " + ec.message());
-    } else if (fs::is_regular_file(in, ec)) {
-      roots.push_back(fs::absolute(in).parent_path().lexically_normal());
-      files.emplace(in.filename().generic_string(), in.lexically_normal());
-    } else {
-      throw UserError("", "", "input '" + in.string() + "' is neither a file nor a folder");
-    }
-  }
-  std::vector<InputFile> out;
-  for (auto& [shown, path] : files) out.push_back({path, shown});
-  return out;
-}
 
 std::string one_line(std::string s) {
   for (char& c : s)
@@ -132,8 +103,10 @@ bool deserialize(const std::string& text, Outcome& o) {
   return end;
 }
 
+// `own`: ids of the nodes counted by kind (null: all); an inlined graph counts only the nodes of
+// the graph as read, not those of its sub-graphs.
 Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
-                      const std::vector<FunctionDef>* functions) {
+                      const std::vector<FunctionDef>* functions, const std::set<std::string>* own) {
   Outcome o;
   const Catalog& cat = Catalog::builtin();
   ThreadPool pool(opts.threads);
@@ -176,6 +149,7 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
   o.executed = o.reason.empty() && all_ran;
   if (!o.executed && o.reason.empty()) o.reason = "evaluation failed";
   for (size_t i = 0; i < g.nodes.size(); ++i) {
+    if (own && !own->count(g.nodes[i].id)) continue;
     const std::string& t = g.nodes[i].type;
     KindCount* k = t == "pixelprocessor"   ? &o.pp
                    : t == "valueprocessor" ? &o.vp
@@ -192,21 +166,22 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
 // or an exhausted machine stays a row of the table. The parent never starts a thread pool, so
 // forking is safe.
 Outcome evaluate_isolated(const Graph& g, const CoverageOptions& opts,
-                          const std::vector<FunctionDef>* functions) {
+                          const std::vector<FunctionDef>* functions,
+                          const std::set<std::string>* own = nullptr) {
   int fds[2];
-  if (pipe(fds) != 0) return evaluate_here(g, opts, functions);
+  if (pipe(fds) != 0) return evaluate_here(g, opts, functions, own);
   std::fflush(nullptr);
   pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
     close(fds[1]);
-    return evaluate_here(g, opts, functions);
+    return evaluate_here(g, opts, functions, own);
   }
   if (pid == 0) {
     close(fds[0]);
     std::string text;
     try {
-      text = serialize(evaluate_here(g, opts, functions));
+      text = serialize(evaluate_here(g, opts, functions, own));
     } catch (const std::exception& e) {
       Outcome o;
       o.reason = std::string("internal error: ") + e.what();
@@ -308,55 +283,83 @@ void count_missing(const Graph& g, const Catalog& cat,
   }
 }
 
+// A local sub-graph instance (same package or a file path), which prep inlines.
+bool is_local_sub_graph(const Node& n) {
+  if (!n.custom_def || n.custom_def->kind != NodeKind::Library) return false;
+  const std::string& p = n.custom_def->sbs_package;
+  return p == "?himself" || p.find("://") == std::string::npos;
+}
+
+// Counts the processors of `g` (none executed): for a graph that could not run at all.
+void count_kinds(const Graph& g, CoverageRow& row) {
+  for (const Node& n : g.nodes) {
+    if (n.type == "pixelprocessor") ++row.pixel_processors.total;
+    if (n.type == "valueprocessor") ++row.value_processors.total;
+    if (n.type == "fxmaps") ++row.fxmaps.total;
+  }
+}
+
+template <class F>
+void for_each_fn_node(const Package& pkg, F&& f) {
+  auto walk = [&](const FunctionGraph& fn) {
+    for (const FnNode& n : fn.nodes) f(n);
+  };
+  for (const FunctionDef& d : pkg.functions) walk(d.body);
+  for (const Graph& g : pkg.graphs)
+    for (const Node& n : g.nodes) {
+      for (const auto& [name, p] : n.params)
+        if (p.function) walk(*p.function);
+      if (n.fxmap)
+        for (const auto& fx : n.fxmap->nodes)
+          for (const auto& [name, fn] : fx.dynamic)
+            if (fn) walk(*fn);
+    }
+}
+
+// Says plainly what a failure needs when that is something the corpus lacks: a compiled
+// package without its source, or a function of a package that cannot be found.
+void plain_reason(Outcome& o, const Package* pkg, const PackageSearchPath& search) {
+  const std::string where = search.empty() ? "no package path set" : "not in the corpus";
+  // "needs compiled package X.sbsar; no 'X.sbs' under the package path"
+  if (auto at = o.reason.find("needs compiled package "); at != std::string::npos) {
+    auto end = o.reason.find(';', at);
+    std::string head = o.reason.substr(0, end);
+    o.category = "needs a package";
+    o.reason = head + ", " + where;
+    return;
+  }
+  const std::string key = "unknown function '";
+  auto at = o.reason.find(key);
+  if (at == std::string::npos || !pkg) return;
+  auto end = o.reason.find('\'', at + key.size());
+  if (end == std::string::npos) return;
+  const std::string name = o.reason.substr(at + key.size(), end - at - key.size());
+  std::string dep;
+  for_each_fn_node(*pkg, [&](const FnNode& n) {
+    if (!dep.empty() || n.op != "instance") return;
+    auto it = n.data.find("instance");
+    auto* path = it == n.data.end() ? nullptr : std::get_if<std::string>(&it->second);
+    if (!path || instance_callee_name(*path) != name) return;
+    auto q = path->find("?dependency=");
+    if (q == std::string::npos) return;
+    std::string uid = path->substr(q + 12);
+    for (const Dependency& d : pkg->dependencies)
+      if (d.uid == uid && d.path != "?himself") dep = d.path;
+  });
+  if (dep.empty()) return;
+  std::string file = fs::path(dep).filename().string();
+  o.category = "needs a package";
+  o.reason = "needs function '" + name + "' of package " + file + ", " +
+             (search.empty() ? where : "not in the corpus (or not readable)") + "; " + o.reason;
+}
+
 }  // namespace
 
 CoverageReport run_coverage(const CoverageOptions& opts) {
   CoverageReport report;
-  std::vector<fs::path> roots;
-  std::vector<InputFile> files = collect(opts.inputs, roots);
+  PackageSet set(opts.inputs, opts.package_paths);
   const Catalog& cat = Catalog::builtin();
-
-  SbsReadOptions ro;
-  ro.search_paths = roots;
-  std::map<fs::path, std::pair<std::unique_ptr<Package>, std::unique_ptr<PrepPackage>>> cache;
-  std::map<fs::path, std::string> errors;
-  auto load = [&](const fs::path& file, std::string& err) -> const PrepPackage* {
-    fs::path key = fs::absolute(file).lexically_normal();
-    if (auto it = cache.find(key); it != cache.end()) return it->second.second.get();
-    if (auto it = errors.find(key); it != errors.end()) {
-      err = it->second;
-      return nullptr;
-    }
-    try {
-      auto pkg = std::make_unique<Package>(read_sbs_file(key, ro));
-      auto pp = std::make_unique<PrepPackage>();
-      pp->package = pkg.get();
-      pp->dir = key.parent_path();
-      pp->key = key.string();
-      const PrepPackage* result = pp.get();
-      cache.emplace(key, std::make_pair(std::move(pkg), std::move(pp)));
-      return result;
-    } catch (const UserError& e) {
-      err = e.what();
-      errors[key] = err;
-      return nullptr;
-    }
-  };
-  PrepLoader loader = [&](const PrepPackage& from, const std::string& path,
-                          std::string& err) -> const PrepPackage* {
-    std::string p = path.rfind("file://", 0) == 0 ? path.substr(7) : path;
-    std::replace(p.begin(), p.end(), '\\', '/');
-    fs::path full = (from.dir / p).lexically_normal();
-    std::error_code e2;
-    if (!fs::is_regular_file(full, e2)) {
-      err = "dependency '" + path + "' cannot be found";
-      return nullptr;
-    }
-    std::string inner;
-    const PrepPackage* r = load(full, inner);
-    if (!r) err = "dependency '" + path + "' cannot be read: " + inner;
-    return r;
-  };
+  PrepLoader loader = set.loader();
 
   // Prep everything first (cheap), then evaluate, so the progress count is known.
   struct Job {
@@ -365,12 +368,15 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
     const std::vector<FunctionDef>* functions = nullptr;
     Graph prepared;
     bool prepped = false;
+    bool inlined = false;  // raw graph with its local sub-graphs inlined (in `prepared`)
+    std::string inline_category, inline_reason;  // why they could not be inlined
+    const Package* package = nullptr;
   };
   std::vector<Job> jobs;
-  for (const InputFile& f : files) {
+  for (const CorpusFile& f : set.files()) {
     ++report.files;
     std::string err;
-    const PrepPackage* pp = load(f.path, err);
+    const PrepPackage* pp = set.load(f.path, err);
     if (!pp) {
       CoverageRow r;
       r.file = f.shown;
@@ -400,22 +406,53 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
         report.dropped.push_back(r);
       }
       if (opts.raw_graphs) {
+        // As read, but with the package's own sub-graphs (and those the package path
+        // resolves) inlined, as prep does: an instance of a local graph is not a missing type.
         Job j;
         j.file = f.shown;
         j.graph = &g;
-        j.functions = &pp->package->functions;
+        j.functions = &set.functions_with_dependencies(*pp);
+        j.package = pp->package;
+        if (std::any_of(g.nodes.begin(), g.nodes.end(), is_local_sub_graph)) {
+          PrepGraphOptions io;
+          io.foreign_functions = true;  // evaluated with the dependencies' functions
+          PrepGraphResult ir = inline_sub_graphs(*pp, g, loader, io);
+          if (ir.kept) {
+            j.prepared = std::move(ir.graph);
+            j.inlined = true;
+          } else {
+            j.inline_category = ir.category;
+            j.inline_reason = ir.reason;
+          }
+        }
         jobs.push_back(std::move(j));
       }
     }
   }
   int k = 0;
   for (Job& j : jobs) {
-    const Graph& g = j.prepped ? j.prepared : *j.graph;
+    const Graph& g = j.prepped || j.inlined ? j.prepared : *j.graph;
     if (opts.progress)
       opts.progress(std::to_string(++k) + "/" + std::to_string(jobs.size()) + " " +
                     (j.prepped ? "prepped " : "as read ") + j.file + ": " + g.name);
-    Outcome o = evaluate_isolated(g, opts, j.functions);
-    (j.prepped ? report.prepped : report.raw).push_back(row_of(j.file, g, j.prepped, o));
+    Outcome o;
+    if (!j.inline_reason.empty()) {
+      o.category = j.inline_category;
+      o.reason = one_line(j.inline_reason);
+    } else {
+      std::set<std::string> own;
+      if (j.inlined)
+        for (const Node& n : j.graph->nodes) own.insert(n.id);
+      o = evaluate_isolated(g, opts, j.functions, j.inlined ? &own : nullptr);
+    }
+    if (!o.executed) plain_reason(o, j.package, set.package_path());
+    CoverageRow row = row_of(j.file, g, j.prepped, o);
+    // The row describes the graph as read (its node count and processors before inlining).
+    if (!j.prepped && j.graph) {
+      row.nodes = static_cast<int>(j.graph->nodes.size());
+      if (!j.inline_reason.empty()) count_kinds(*j.graph, row);
+    }
+    (j.prepped ? report.prepped : report.raw).push_back(std::move(row));
   }
   auto by_name = [](const CoverageRow& a, const CoverageRow& b) {
     return std::tie(a.file, a.graph) < std::tie(b.file, b.graph);
@@ -509,7 +546,26 @@ std::string coverage_markdown(const CoverageReport& r, const CoverageOptions& op
     << ")";
   if (opts.raw_graphs) s << ", and so is every graph as read, unprepped";
   s << ". A graph executes when every node runs without an error (an output node's missing "
-       "usage is not counted: prep drops or renames those outputs).\n\n";
+       "usage is not counted: prep drops or renames those outputs). Graphs as read have their "
+       "local sub-graphs inlined, as prep does.";
+  if (opts.package_paths.empty()) {
+    s << " No package path is set: dependencies on compiled packages (.sbsar) do not resolve.";
+  } else {
+    s << " Package path: ";
+    for (size_t i = 0; i < opts.package_paths.size(); ++i) {
+      // The folder's own name only: the page does not depend on where the corpus lives.
+      fs::path p = fs::absolute(opts.package_paths[i]).lexically_normal();
+      if (p.filename().empty()) p = p.parent_path();
+      s << (i ? ", " : "") << "'" << p.filename().string() << "'";
+    }
+    std::error_code ec;
+    bool root = opts.package_paths.size() == 1 && opts.inputs.size() == 1 &&
+                fs::equivalent(opts.package_paths[0], opts.inputs[0], ec);
+    if (root) s << " (the corpus root)";
+    s << ": a dependency on a compiled X.sbsar, or on a missing X.sbs, resolves to the X.sbs "
+         "found there; what still needs a package reads \"needs ... not in the corpus\".";
+  }
+  s << "\n\n";
 
   s << "## Summary\n\n| graphs | count | execute | share |\n|---|---:|---:|---:|\n";
   s << "| kept by prep | " << kept << " | " << kept_ok << " | " << percent(kept_ok, kept) << " |\n";

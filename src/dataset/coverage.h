@@ -20,6 +20,9 @@ struct CoverageOptions {
   uint64_t memory_budget = 2ull << 30;        // estimated image bytes per graph
   int threads = 0;                            // per graph evaluation; 0: hardware threads
   bool raw_graphs = true;                     // second table: every graph as read, unprepped
+  // Package search path (see sbs/sbs_package_path.h): where X.sbs is found for a dependency on
+  // X.sbsar or on a missing X.sbs. The corpus table is made with the corpus root.
+  std::vector<std::filesystem::path> package_paths;
   // Called with one line per graph evaluated ("3/33 file: graph"); may be empty.
   std::function<void(const std::string&)> progress;
 };

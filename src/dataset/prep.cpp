@@ -9,6 +9,7 @@
 #include "compact/compact.h"
 #include "core/diagnostic.h"
 #include "core/file_util.h"
+#include "dataset/package_set.h"
 #include "fn/fn_dynamic.h"
 #include "graph/validate.h"
 #include "sbs/sbs_reader.h"
@@ -160,6 +161,32 @@ FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string,
   return r;
 }
 
+// Opcode of the function-graph constant of type `t`; null for types without one.
+const char* const_op(ValueType t) {
+  switch (t) {
+    case ValueType::Bool:
+      return "const_bool";
+    case ValueType::Int:
+      return "const_int1";
+    case ValueType::Int2:
+      return "const_int2";
+    case ValueType::Int3:
+      return "const_int3";
+    case ValueType::Int4:
+      return "const_int4";
+    case ValueType::Float:
+      return "const_float1";
+    case ValueType::Float2:
+      return "const_float2";
+    case ValueType::Float3:
+      return "const_float3";
+    case ValueType::Float4:
+      return "const_float4";
+    default:
+      return nullptr;
+  }
+}
+
 // Checks that the instance's effective base parameters are the defaults: then the inlined
 // nodes inherit from the parent graph exactly as they inherited from the instance.
 void check_instance_base_params(const Node& inst, const Graph& sub, const Catalog& cat,
@@ -205,11 +232,17 @@ class Prep {
       const NodeDef& d = *inst.custom_def;
       const PrepPackage* sub_ctx = &ctx;
       if (d.sbs_package != "?himself") {
-        if (d.sbs_package.ends_with(".sbsar"))
-          reject("dependency not inlinable", "node " + inst.id + ": dependency '" + d.sbs_package +
-                                                 "' is a compiled .sbsar (no graph to inline)");
+        // A compiled .sbsar has no graph to inline, unless the loader finds its source .sbs
+        // (through the package search path).
+        const bool sbsar = d.sbs_package.ends_with(".sbsar");
         std::string err;
         sub_ctx = loader_ ? loader_(ctx, d.sbs_package, err) : nullptr;
+        if (!sub_ctx && sbsar)
+          reject("dependency not inlinable",
+                 "node " + inst.id + ": " +
+                     (err.empty() ? "dependency '" + d.sbs_package +
+                                        "' is a compiled .sbsar (no graph to inline)"
+                                  : err));
         if (!sub_ctx)
           reject("dependency not found",
                  "node " + inst.id + ": " +
@@ -230,7 +263,7 @@ class Prep {
       stack.push_back(key);
       inline_all(*sub_ctx, copy, depth + 1, stack);
       stack.pop_back();
-      if (sub_ctx->package != root_.package)
+      if (sub_ctx->package != root_.package && !opts_.foreign_functions)
         for (const Node& n : copy.nodes)
           for_each_function(n, [&](const FunctionGraph& f) {
             if (uses_function_instances(f))
@@ -285,7 +318,7 @@ class Prep {
       if (n.custom_def && n.custom_def->name == kValueInputType)
         reject("cannot bind", where + ": value input node " + n.id +
                                   " (a connectable parameter) cannot be inlined");
-      if (n.type == "input_color" || n.type == "input_grayscale") {
+      if (n.type == "input_color" || n.type == "input_grayscale" || n.type == kValueInputType) {
         auto it = inst.inputs.find(str_param(n, "identifier"));
         if (it != inst.inputs.end()) {
           input_src[n.id] = it->second;
@@ -311,6 +344,41 @@ class Prep {
       Node m = n;
       m.id = idit->second;
       m.gui_pos.reset();
+      if (n.type == kValueInputType) {
+        // An unconnected value input outputs the parameter's bound value: a value processor
+        // computing that value (the instance's dynamic value, or the constant) does the same.
+        const std::string pid = str_param(n, "identifier");
+        const GraphParam* gp = sub.find_param(pid);
+        auto b = bind.find(pid);
+        if (!gp || b == bind.end())
+          reject("cannot bind", where + ": value input node " + n.id + " refers to '" + pid +
+                                    "', which is not a parameter of the sub-graph");
+        Node vp;
+        vp.id = m.id;
+        vp.type = "valueprocessor";
+        Param fp;
+        fp.value = std::string();
+        if (b->second.function) {
+          fp.function = b->second.function;
+        } else {
+          auto cv = convert_value(b->second.value, gp->type);
+          const char* op = const_op(gp->type);
+          if (!cv || !op)
+            reject("cannot bind",
+                   where + ": value of parameter '" + pid + "' is not a bool, int or float value");
+          FunctionGraph f;
+          FnNode c;
+          c.op = op;
+          c.type = gp->type;
+          c.data[op] = *cv;
+          f.nodes.push_back(std::move(c));
+          f.root = 0;
+          fp.function = std::make_shared<const FunctionGraph>(std::move(f));
+        }
+        vp.params["function"] = std::move(fp);
+        out.push_back(std::move(vp));
+        continue;
+      }
       if (n.type == "input_color" || n.type == "input_grayscale") {
         // An unbound input outputs its default: a uniform color does the same.
         bool color = n.type == "input_color";
@@ -488,6 +556,28 @@ PrepGraphResult prep_graph(const PrepPackage& pkg, const Graph& g, const PrepLoa
   return r;
 }
 
+PrepGraphResult inline_sub_graphs(const PrepPackage& pkg, const Graph& g, const PrepLoader& loader,
+                                  const PrepGraphOptions& opts) {
+  PrepGraphResult r;
+  r.nodes_before = int(g.nodes.size());
+  try {
+    Graph w = g;
+    Prep prep(loader, opts, pkg);
+    std::vector<std::string> stack{pkg.key + "/" + g.name};
+    prep.inline_all(pkg, w, 0, stack);
+    r.nodes_after = int(w.nodes.size());
+    r.graph = std::move(w);
+    r.kept = true;
+  } catch (const Reject& e) {
+    r.category = e.category;
+    r.reason = e.reason;
+  } catch (const UserError& e) {
+    r.category = "invalid graph";
+    r.reason = e.what();
+  }
+  return r;
+}
+
 int PrepReport::kept() const {
   return int(std::count_if(entries.begin(), entries.end(), [](auto& e) { return e.kept; }));
 }
@@ -495,90 +585,22 @@ int PrepReport::dropped() const {
   return int(entries.size()) - kept();
 }
 
-namespace {
-
-std::vector<fs::path> collect_inputs(const std::vector<fs::path>& inputs,
-                                     std::vector<fs::path>& roots) {
-  std::set<fs::path> files;
-  for (const auto& in : inputs) {
-    std::error_code ec;
-    if (fs::is_directory(in, ec)) {
-      roots.push_back(fs::absolute(in).lexically_normal());
-      for (auto it = fs::recursive_directory_iterator(in, ec); !ec && it != fs::end(it);
-           it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".sbs")
-          files.insert(it->path().lexically_normal());
-      if (ec) throw UserError("", "", "cannot list folder '" + in.string() + "': " + ec.message());
-    } else if (fs::is_regular_file(in, ec)) {
-      roots.push_back(fs::absolute(in).parent_path().lexically_normal());
-      files.insert(in.lexically_normal());
-    } else {
-      throw UserError("", "", "input '" + in.string() + "' is neither a file nor a folder");
-    }
-  }
-  return {files.begin(), files.end()};
-}
-
-}  // namespace
-
 PrepReport run_prep(const PrepOptions& opts) {
   PrepReport report;
-  std::vector<fs::path> roots;
-  std::vector<fs::path> files = collect_inputs(opts.inputs, roots);
+  PackageSet set(opts.inputs, opts.package_paths, opts.graph.catalog);
   std::error_code ec;
   fs::create_directories(opts.out_dir, ec);
   if (ec || !fs::is_directory(opts.out_dir))
     throw UserError("", "", "cannot create output folder '" + opts.out_dir.string() + "'");
-
-  SbsReadOptions ro;
-  ro.catalog = opts.graph.catalog;
-  ro.search_paths = roots;
-  // Loaded packages by absolute path; null where reading failed (with the error kept).
-  std::map<fs::path, std::pair<std::unique_ptr<Package>, std::unique_ptr<PrepPackage>>> cache;
-  std::map<fs::path, std::string> errors;
-  auto load = [&](const fs::path& file, std::string& err) -> const PrepPackage* {
-    fs::path key = fs::absolute(file).lexically_normal();
-    if (auto it = cache.find(key); it != cache.end()) return it->second.second.get();
-    if (auto it = errors.find(key); it != errors.end()) {
-      err = it->second;
-      return nullptr;
-    }
-    try {
-      auto pkg = std::make_unique<Package>(read_sbs_file(key, ro));
-      auto pp = std::make_unique<PrepPackage>();
-      pp->package = pkg.get();
-      pp->dir = key.parent_path();
-      pp->key = key.string();
-      const PrepPackage* result = pp.get();
-      cache.emplace(key, std::make_pair(std::move(pkg), std::move(pp)));
-      return result;
-    } catch (const UserError& e) {
-      err = e.what();
-      errors[key] = err;
-      return nullptr;
-    }
-  };
-  PrepLoader loader = [&](const PrepPackage& from, const std::string& path,
-                          std::string& err) -> const PrepPackage* {
-    std::string p = path.rfind("file://", 0) == 0 ? path.substr(7) : path;
-    std::replace(p.begin(), p.end(), '\\', '/');
-    fs::path full = (from.dir / p).lexically_normal();
-    std::error_code e2;
-    if (!fs::is_regular_file(full, e2)) {
-      err = "dependency '" + path + "' cannot be found";
-      return nullptr;
-    }
-    std::string inner;
-    const PrepPackage* r = load(full, inner);
-    if (!r) err = "dependency '" + path + "' cannot be read: " + inner;
-    return r;
-  };
+  const SbsReadOptions& ro = set.read_options();
+  PrepLoader loader = set.loader();
 
   std::set<std::string> names;
-  for (const fs::path& file : files) {
+  for (const CorpusFile& cf : set.files()) {
+    const fs::path& file = cf.path;
     ++report.files;
     std::string err;
-    const PrepPackage* pp = load(file, err);
+    const PrepPackage* pp = set.load(file, err);
     if (!pp) {
       PrepEntry e;
       e.file = file.string();

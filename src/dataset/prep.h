@@ -30,6 +30,9 @@ struct PrepGraphOptions {
   const Catalog* catalog = nullptr;  // null: Catalog::builtin()
   int max_nodes = 128;               // more nodes after inlining: rejected
   int max_inline_depth = 8;          // deeper sub-graph nesting: rejected
+  // Sub-graphs of other packages may call their package's functions: the caller evaluates with
+  // those functions too (coverage does; a prepped file carries only its own package's).
+  bool foreign_functions = false;
 };
 
 struct PrepGraphResult {
@@ -47,12 +50,22 @@ struct PrepGraphResult {
 PrepGraphResult prep_graph(const PrepPackage& pkg, const Graph& g, const PrepLoader& loader,
                            const PrepGraphOptions& opts = {});
 
+// Inlines the local sub-graph instances of graph `g` of `pkg` (same package, local files, and
+// what `loader` resolves through the package path), recursively, and nothing else: no pruning,
+// no checks of outputs or content. `kept` is false, with the category and reason, when an
+// instance cannot be inlined exactly.
+PrepGraphResult inline_sub_graphs(const PrepPackage& pkg, const Graph& g, const PrepLoader& loader,
+                                  const PrepGraphOptions& opts = {});
+
 // Lower-case file-name-safe stem: [a-z0-9_] runs, others collapsed to '_'.
 std::string prep_sanitize(std::string_view s);
 
 struct PrepOptions {
   std::vector<std::filesystem::path> inputs;  // .sbs files or folders (searched recursively)
   std::filesystem::path out_dir;
+  // Package search path: a dependency on X.sbsar (or on a missing X.sbs) resolves to the one
+  // X.sbs under these folders (see sbs/sbs_package_path.h).
+  std::vector<std::filesystem::path> package_paths;
   PrepGraphOptions graph;
 };
 

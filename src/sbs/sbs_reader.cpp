@@ -1157,7 +1157,11 @@ class Reader {
     for (const auto& s : slots) {
       PortDef pd;
       pd.name = s;
-      pd.type = PortType::Variant;
+      // Each input of a graph instance has its own type (the sub-graph's input node decides
+      // it, and Designer converts gray and colour at that boundary [uncertain]), so the inputs
+      // of an instance do not have to agree with each other: port type any. An unknown atomic
+      // filter keeps the variant rule of atomic nodes.
+      pd.type = custom_kind == NodeKind::Library ? PortType::Any : PortType::Variant;
       cd->inputs.push_back(pd);
     }
     for (size_t i = 0; i < out_names.size(); ++i) {
