@@ -59,14 +59,108 @@ inline Image box_blur(const Image& in, double r, ThreadPool& pool) {
   return out;
 }
 
+// Box-filters every column of `src` into `dst` (same size) with half-width r: the result of
+// spatial::box_columns_inplace on a copy, without the copy. Bands of kMaxLanes floats are
+// gathered row by row into a contiguous scratch, so memory is read and written along rows.
+inline void box_columns(const Image& src, Image& dst, double r, ThreadPool& pool) {
+  const int h = src.height();
+  const int64_t row_floats = static_cast<int64_t>(src.width()) * src.channels();
+  const int64_t bands = (row_floats + spatial::kMaxLanes - 1) / spatial::kMaxLanes;
+  pool.parallel_for(bands, [&](int64_t b0, int64_t b1) {
+    std::vector<float> scratch(static_cast<size_t>(h) * spatial::kMaxLanes);
+    for (int64_t b = b0; b < b1; ++b) {
+      const int64_t x0 = b * spatial::kMaxLanes;
+      const int lanes = static_cast<int>(std::min<int64_t>(spatial::kMaxLanes, row_floats - x0));
+      for (int y = 0; y < h; ++y)
+        std::copy_n(src.row(y) + x0, lanes, scratch.data() + static_cast<size_t>(y) * lanes);
+      spatial::StridedCursor in{scratch.data(), lanes, h};
+      spatial::StridedCursor out{dst.data() + x0, row_floats, h};
+      spatial::box_line(in, in, out, h, lanes, r, 0, h);
+    }
+  });
+}
+
+// Box along exact diagonals (s = +-w rows of rise over one width, w a multiple of h so every
+// sheared row closes on itself): the generic directional blur shears the image into a buffer,
+// filters its rows and unshears, walking the whole image diagonally three times (cache and TLB
+// hostile at 2048², more so with 1 channel). Here bands of consecutive diagonals are gathered
+// into a small scratch, filtered with the same running-sum kernel and the same half-length, and
+// scattered back: the same arithmetic on the same values (the shear weights are all 0), in one
+// cache-resident pass.
+template <int C>
+inline Image diagonal_box(const Image& in, double r, int s, ThreadPool& pool) {
+  const int w = in.width(), h = in.height();
+  const double slope = static_cast<double>(s) / w;
+  const double rx = r / std::sqrt(1.0 + slope * slope);
+  const int64_t dir = s > 0 ? 1 : -1;  // the shear's row shift at column x is dir * x
+  constexpr int kPerBand = 16 / C;     // diagonals per band: 16 floats per column step
+  const int bands = (h + kPerBand - 1) / kPerBand;
+  Image out = Image::uninitialized(w, h, C);
+  parallel_rows(pool, bands, [&](int b0, int b1) {
+    std::vector<float> a(static_cast<size_t>(w) * 16), o(a.size());
+    for (int b = b0; b < b1; ++b) {
+      const int k0 = b * kPerBand, n = std::min(kPerBand, h - k0), lanes = n * C;
+      // Sheared row k holds I(x, k + dir * x): lane l of column x reads row k0 + l + dir * x.
+      for (int x = 0; x < w; ++x) {
+        int row = static_cast<int>(spatial::mod(k0 + dir * x, h));
+        float* d = a.data() + static_cast<size_t>(x) * lanes;
+        for (int l = 0; l < n; ++l, row = row + 1 == h ? 0 : row + 1) {
+          const float* p = in.row(row) + static_cast<size_t>(x) * C;
+          for (int k = 0; k < C; ++k) d[l * C + k] = p[k];
+        }
+      }
+      spatial::StridedCursor src{a.data(), lanes, w}, dst{o.data(), lanes, w};
+      spatial::box_line(src, src, dst, w, lanes, rx, 0, w);
+      for (int x = 0; x < w; ++x) {
+        int row = static_cast<int>(spatial::mod(k0 + dir * x, h));
+        const float* d = o.data() + static_cast<size_t>(x) * lanes;
+        for (int l = 0; l < n; ++l, row = row + 1 == h ? 0 : row + 1) {
+          float* p = out.row(row) + static_cast<size_t>(x) * C;
+          for (int k = 0; k < C; ++k) p[k] = d[l * C + k];
+        }
+      }
+    }
+  });
+  return out;
+}
+
+// spatial::directional_blur with cache-friendly paths for the directions Blur HQ uses: along
+// rows, along columns (the generic code transposes twice) and along exact diagonals; other
+// directions, and images too small for one chain per thread, take the generic code. The fast
+// paths give the generic results for every finite input (same kernel, same values, same order).
+inline Image directional_box(const Image& in, double r, double angle_turns, ThreadPool& pool) {
+  if (r <= 0.5) return in;
+  // The generic code's direction and rounding, so both pick the same lines.
+  const double a = spatial::kPi * 2.0 * (angle_turns - std::floor(angle_turns * 2.0) * 0.5);
+  const double dx = std::cos(a), dy = std::sin(a);
+  const int w = in.width(), h = in.height();
+  if (std::abs(dx) >= std::abs(dy)) {
+    const int s = static_cast<int>(std::lround(dy / dx * w));
+    if (s == 0) {
+      Image out = Image::uninitialized(w, h, in.channels());
+      spatial::box_rows(in, out, r, pool);
+      return out;
+    }
+    // One closed chain per sheared row, and at least two per thread (the generic code then
+    // filters every chain whole, as here).
+    if ((s == w || s == -w) && w % h == 0 && h >= 2 * pool.size())
+      return in.channels() == 4 ? diagonal_box<4>(in, r, s, pool) : diagonal_box<1>(in, r, s, pool);
+  } else if (std::lround(dx / dy * h) == 0) {
+    Image out = Image::uninitialized(w, h, in.channels());
+    box_columns(in, out, r, pool);
+    return out;
+  }
+  return spatial::directional_blur(in, r, angle_turns, pool);
+}
+
 // Blur HQ: four directional box blurs of half-length r chained at 0, 1/8, 1/4 and 7/8 turn;
 // with `quality` a second chain at 1/16, 7/16, 3/16 and 5/16 turn runs on the input and the
 // two are averaged (library_nodes.md §3). O(1) per pixel in r.
 inline Image blur_hq(const Image& in, double r, bool quality, ThreadPool& pool) {
   if (r <= 0.5) return in;
   auto chain = [&](const double(&angles)[4]) {
-    Image t = spatial::directional_blur(in, r, angles[0], pool);
-    for (int k = 1; k < 4; ++k) t = spatial::directional_blur(t, r, angles[k], pool);
+    Image t = directional_box(in, r, angles[0], pool);
+    for (int k = 1; k < 4; ++k) t = directional_box(t, r, angles[k], pool);
     return t;
   };
   static constexpr double kFirst[4] = {0.0, 0.125, 0.25, 0.875};

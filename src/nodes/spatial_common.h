@@ -77,10 +77,8 @@ struct ChainCursor {
     if (++x == w) {
       x = 0;
       row += shift;
-      if (row >= h)
-        row -= h;
-      else if (row < 0)
-        row += h;
+      // |shift| may exceed h (a slope near 1 on an image wider than tall): reduce fully.
+      if (row >= h || row < 0) row = static_cast<int>(mod(row, h));
     }
   }
 };
