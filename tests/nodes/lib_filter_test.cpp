@@ -18,6 +18,7 @@
 #include "nodes/lib_test_util.h"
 #include "sbs/sbs_reader.h"
 #include "support/golden.h"
+#include "support/one_node.h"
 #include "support/test_images.h"
 #include "support/values.h"
 
@@ -102,37 +103,17 @@ struct FRun {
   uint32_t seed = 0;
   ThreadPool* pool = nullptr;
   EvalResult result;
-  Graph g;
 
   // Output `output` of the node under test; fails the test unless it runs (expect_ok).
   Image run(int output = 0, bool expect_ok = true) {
-    g = Graph();
-    g.name = "filter_test";
-    g.base_params["format"] = Param{Value{int32_t{3}}, nullptr, std::nullopt};
-    EvalOptions opts;
-    Node n;
-    n.id = "node";
-    n.type = type;
-    int lw = size_log2;
-    bool sized = false;
-    for (const auto& [slot, img] : inputs) {
-      Node in;
-      in.id = "in_" + slot;
-      in.type = img.channels() == 1 ? "input_grayscale" : "input_color";
-      in.params["identifier"] = Param{Value{slot}, nullptr, std::nullopt};
-      g.nodes.push_back(in);
-      n.inputs[slot] = Connection{in.id, ""};
-      opts.inputs[slot] = std::make_shared<Image>(img);
-      if (!sized) lw = static_cast<int>(std::lround(std::log2(img.width())));
-      sized = true;
-    }
-    for (const auto& [name, v] : params) n.params[name] = Param{v, nullptr, std::nullopt};
-    g.nodes.push_back(n);
-    opts.size_log2 = Int2{lw, lw};
-    opts.seed = seed;
-    opts.pool = pool;
-    Engine engine;
-    result = engine.evaluate(g, opts);
+    OneNodeGraph one;  // sized by the first input when there is one, else by size_log2
+    one.type = type;
+    one.params = params;
+    one.inputs = inputs;
+    one.size_log2 = size_log2;
+    one.seed = seed;
+    one.pool = pool;
+    result = one.evaluate();
     if (expect_ok) {
       EXPECT_TRUE(result.ok()) << type << ": " << to_string(result.diagnostics);
     }
