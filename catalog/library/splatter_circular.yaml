@@ -23,7 +23,8 @@ note: >-
   value by luminance_random; stamps blend add / max / add_sub over the background, times
   global_opacity, clamped. The layout wraps (each stamp is seen at its nearest periodic copy), so
   the result tiles. The exact ring spacing, spiral, angle-random and offset scales are
-  [uncertain]; non_square_expansion is not exposed.
+  [uncertain]; non_square_expansion is not exposed. At most 4096 stamps (pattern_amount x
+  ring_amount).
 inputs:
   - {name: background, type: gray, doc: "Optional background image (replaces background_color)"}
   - {name: pattern_input_1, type: gray, doc: "Pattern image 1 (pattern = image)"}
@@ -35,13 +36,13 @@ inputs:
 outputs:
   - {name: Splatter_Circular, type: gray, doc: "The ring pattern"}
 params:
-  - {name: pattern_amount, type: int, default: 10, min: 1, max: 64, hard_min: 1, hard_max: 1024,
+  - {name: pattern_amount, type: int, default: 10, min: 1, max: 64, hard_min: 1, hard_max: 256,
      doc: "Number of patterns on each ring"}
   - {name: pattern_amount_random, type: float, default: 0, min: 0, max: 1,
      doc: "Randomly lowers the number of patterns of each ring (toward pattern_amount_random_min)"}
-  - {name: pattern_amount_random_min, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 1024,
+  - {name: pattern_amount_random_min, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 256,
      doc: "Smallest number of patterns a ring keeps under pattern_amount_random"}
-  - {name: ring_amount, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 256,
+  - {name: ring_amount, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 64,
      doc: "Number of concentric rings, evenly spaced inside the outer one"}
   - {name: pattern, type: enum, default: paraboloid,
      enum: [none, image, square, disc, paraboloid, bell, gaussian, thorn, pyramid, brick, gradation,

@@ -23,7 +23,8 @@ note: >-
   value by luminance_random; stamps blend add / max / add_sub over the background, times
   global_opacity, clamped. The layout wraps (each stamp is seen at its nearest periodic copy), so
   the result tiles. The exact ring spacing, spiral, angle-random and offset scales are
-  [uncertain]; non_square_expansion is not exposed. Colour variant: identifiers follow the grayscale node's; pattern_color and
+  [uncertain]; non_square_expansion is not exposed. At most 4096 stamps (pattern_amount x
+  ring_amount). Colour variant: identifiers follow the grayscale node's; pattern_color and
   background_color are RGBA and luminance_random pulls R, G and B toward independent random
   values; both are [uncertain] (the reference lists only the grayscale node).
 inputs:
@@ -37,13 +38,13 @@ inputs:
 outputs:
   - {name: Splatter_Circular, type: color, doc: "The ring pattern"}
 params:
-  - {name: pattern_amount, type: int, default: 10, min: 1, max: 64, hard_min: 1, hard_max: 1024,
+  - {name: pattern_amount, type: int, default: 10, min: 1, max: 64, hard_min: 1, hard_max: 256,
      doc: "Number of patterns on each ring"}
   - {name: pattern_amount_random, type: float, default: 0, min: 0, max: 1,
      doc: "Randomly lowers the number of patterns of each ring (toward pattern_amount_random_min)"}
-  - {name: pattern_amount_random_min, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 1024,
+  - {name: pattern_amount_random_min, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 256,
      doc: "Smallest number of patterns a ring keeps under pattern_amount_random"}
-  - {name: ring_amount, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 256,
+  - {name: ring_amount, type: int, default: 1, min: 1, max: 10, hard_min: 1, hard_max: 64,
      doc: "Number of concentric rings, evenly spaced inside the outer one"}
   - {name: pattern, type: enum, default: paraboloid,
      enum: [none, image, square, disc, paraboloid, bell, gaussian, thorn, pyramid, brick, gradation,

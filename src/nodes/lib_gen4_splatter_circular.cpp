@@ -76,12 +76,13 @@ float by_number(float amount, int index, int count, bool invert) {
 
 Circular setup(NodeContext& c, const char* node) {
   Circular g;
-  const int amount = lib::grid_param(c, "pattern_amount", 1, 1024);
+  const int amount = lib::grid_param(c, "pattern_amount", 1, 256);
   const float amount_random = clamp01(c.f("pattern_amount_random"));
-  const int amount_min = lib::grid_param(c, "pattern_amount_random_min", 1, 1024);
-  const int rings = lib::grid_param(c, "ring_amount", 1, 256);
-  if (static_cast<int64_t>(amount) * rings > 65536)
-    c.fail("params.pattern_amount", "pattern_amount x ring_amount must not exceed 65536");
+  const int amount_min = lib::grid_param(c, "pattern_amount_random_min", 1, 256);
+  const int rings = lib::grid_param(c, "ring_amount", 1, 64);
+  // Every pixel may visit every stamp: bound their number.
+  if (amount * rings > 4096)
+    c.fail("params.pattern_amount", "pattern_amount x ring_amount must not exceed 4096");
   g.pattern = c.i("pattern");
   if (g.pattern < 0 || g.pattern > 17)
     c.fail("params.pattern", "unknown pattern index " + std::to_string(g.pattern));
