@@ -10,7 +10,7 @@ params:
   dust: {type: float, default: 0.3, min: 0, max: 1, widget: slider, label: Dust}
   tone: {type: float, default: 0.4, min: 0, max: 1, widget: slider, label: Tone}
 nodes:
-- {id: top, type: tile_sampler, params: {x_amount: 11, y_amount: 11, pattern: paraboloid, size: [1, 0.8], size_random: [0.3, 0.3], scale: "=mul(get_float1('stone_size'), 0.95)", position_random: 0.3, offset: 0.5, rotation_random: 0.5, color_random: 0.3}}
+- {id: top, type: tile_sampler, params: {x_amount: 11, y_amount: 11, pattern: paraboloid, size: [1, 0.8], size_random: [0.3, 0.3], scale: "=mul(get_float1('stone_size'), 0.95)", position_random: 0.5, offset: 0.37, rotation_random: 0.5, color_random: 0.3}}
 - {id: under, type: fxmaps, params: {colorswitch: false}, fxmap: {quadrant: {}, out: [{quadrant: {}, out: [{quadrant: {}, out: [{quadrant: {}, out: [{quadrant: {blendingmode: max, frameoffset: "=vector2(sub(rand(0.04), 0.02), sub(rand(0.04), 0.02))", opacity: "=mul(add(0.5, rand(0.2)), 5.0)", patternrotation: "=rand(1.0)", patternsize: "=vector2(mul(get_float1('stone_size'), add(0.8, rand(0.35))), mul(get_float1('stone_size'), add(0.6, rand(0.3))))", patterntype: paraboloid}, out: [~, ~, ~, ~]}, "@4", "@4", "@4"]}, "@3", "@3", "@3"]}, "@2", "@2", "@2"]}, "@1", "@1", "@1"]}}
 - {id: stones, type: blend, in: {source: top, destination: under}, params: {blendingmode: max}}
 - {id: rounded, type: levels, in: {input1: stones}, params: {levelinmid: [0.42, 0.42, 0.42, 0.42]}}

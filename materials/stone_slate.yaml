@@ -26,20 +26,20 @@ nodes:
 - {id: lineation_c, type: levels, in: {input1: lineation}, params: {levelinlow: [0.35, 0.35, 0.35, 0.35], levelinhigh: [0.65, 0.65, 0.65, 0.65]}}
 - {id: grain, type: perlin_noise, params: {scale: 160}}
 - {id: fine, type: blend, in: {source: grain, destination: lineation_c}, params: {opacitymult: 0.15}}
-- {id: height_map, type: blend, in: {source: fine, destination: tilted}, params: {blendingmode: add_sub, opacitymult: 0.025}}
+- {id: height_map, type: blend, in: {source: fine, destination: tilted}, params: {blendingmode: add_sub, opacitymult: 0.018}}
 - {id: layer_tone, type: gradient, in: {input1: steps}, params: {gradientrgba: [[0, [0.17, 0.19, 0.21]], [0.2, [0.21, 0.23, 0.25]], [0.4, [0.19, 0.21, 0.22]], [0.6, [0.23, 0.25, 0.27]], [0.8, [0.2, 0.21, 0.24]], [1, [0.24, 0.26, 0.28]]]}}
 - {id: mottle_src, type: clouds_2, params: {scale: 3}}
 - {id: mottle, type: gradient, in: {input1: mottle_src}, params: {gradientrgba: [[0, [0.45, 0.49, 0.48]], [0.5, 0.5], [1, [0.54, 0.51, 0.52]]]}}
 - {id: slate_col, type: blend, in: {source: mottle, destination: layer_tone}, params: {blendingmode: overlay}}
 - {id: edges, type: edge_detect, in: {input: chipped}, params: {edge_width: 1, edge_roundness: 1}}
 - {id: edge_col, type: uniform, params: {outputcolor: [0.36, 0.37, 0.38, 1]}}
-- {id: fresh, type: blend, in: {source: edge_col, destination: slate_col, opacity: edges}, params: {opacitymult: 0.35}}
+- {id: fresh, type: blend, in: {source: edge_col, destination: slate_col, opacity: edges}, params: {opacitymult: 0.5}}
 - {id: iron, type: clouds_2, params: {scale: 4}}
 - {id: iron_mask, type: levels, in: {input1: iron}, params: {levelinlow: [0.72, 0.72, 0.72, 0.72], levelinhigh: [0.95, 0.95, 0.95, 0.95]}}
 - {id: rust_col, type: uniform, params: {outputcolor: [0.45, 0.26, 0.12, 1]}}
 - {id: stained, type: blend, in: {source: rust_col, destination: fresh, opacity: iron_mask}, params: {blendingmode: overlay, opacitymult: "=get_float1('stains')"}}
 - {id: ao, type: ambient_occlusion_2, in: {Source: height_map}, params: {spreading: 0.04}}
-- {id: ao_shade, type: gradient, in: {input1: ao}, params: {gradientrgba: [[0, [0.25, 0.26, 0.28]], [1, 1]]}}
+- {id: ao_shade, type: gradient, in: {input1: ao}, params: {gradientrgba: [[0, [0.42, 0.43, 0.45]], [1, 1]]}}
 - {id: base_color, type: blend, in: {source: ao_shade, destination: stained}, params: {blendingmode: multiply}}
 - {id: rough_map, type: levels, in: {input1: edges}, params: {leveloutlow: [0.58, 0.58, 0.58, 0.58], levelouthigh: [0.85, 0.85, 0.85, 0.85]}}
 - {id: normal_map, type: normal, in: {input1: height_map}, params: {intensity: 6}}
