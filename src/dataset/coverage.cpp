@@ -323,7 +323,7 @@ void plain_reason(Outcome& o, const Package* pkg, const PackageSearchPath& searc
   // "needs compiled package X.sbsar; no 'X.sbs' under the package path"
   if (auto at = o.reason.find("needs compiled package "); at != std::string::npos) {
     auto end = o.reason.find(';', at);
-    std::string head = o.reason.substr(0, end);
+    std::string head = o.reason.substr(at, end == std::string::npos ? std::string::npos : end - at);
     o.category = "needs a package";
     o.reason = head + ", " + where;
     return;
@@ -416,6 +416,8 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
         if (std::any_of(g.nodes.begin(), g.nodes.end(), is_local_sub_graph)) {
           PrepGraphOptions io;
           io.foreign_functions = true;  // evaluated with the dependencies' functions
+          // Nested utility graphs multiply: a graph as read may grow past prep's bound.
+          io.max_nodes = 512;
           PrepGraphResult ir = inline_sub_graphs(*pp, g, loader, io);
           if (ir.kept) {
             j.prepared = std::move(ir.graph);

@@ -694,7 +694,10 @@ std::string prep_report_markdown(const PrepReport& r) {
       "sub-graphs of the same package or of a local .sbs file are inlined. Any other "
       "dependency is dropped with its graph: a compiled .sbsar or a package outside the node "
       "library (Substance's bundled materials, `sbs://materials/...`) is `dependency not "
-      "inlinable`, a local file that is absent is `dependency not found`.\n\n";
+      "inlinable`, a local file that is absent is `dependency not found`. With "
+      "`--package-path DIR`, a dependency on a compiled `X.sbsar` or on a missing `X.sbs` "
+      "resolves to the one `X.sbs` found under DIR (exact file name; two matches are an "
+      "error) and is inlined like any local file.\n\n";
   std::map<std::string, int> by_reason;
   for (const auto& e : r.entries)
     if (!e.kept) ++by_reason[e.category];

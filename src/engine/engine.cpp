@@ -220,6 +220,8 @@ Value value_of_output(const Image& img, ValueType type) {
     for (int c = 0; c < 4; ++c) v[c] = px[img.channels() == 1 ? 0 : c];
     if (img.channels() == 1) v[3] = 1.f;
   }
+  // A bool value (a value processor's or a value input's) is held as (b, b, b, 1).
+  if (type == ValueType::Bool) return Value(v[0] != 0.f);
   if (auto cv = convert_value(v, type)) return *cv;
   return v;
 }

@@ -688,45 +688,46 @@ class Compiler {
       return constant(zero_value(st == t.slot_types[i].end() ? ValueType::Float : st->second));
     };
     if (env_.functions)
-      for (const FunctionDef& f : *env_.functions)
-        if (f.identifier == name) {
-          // A call of a function that is being inlined is a cycle (a function graph cannot
-          // recurse: there is no loop construct to stop it); name the whole chain.
-          if (std::find(calls_.begin(), calls_.end(), name) != calls_.end()) {
-            std::string chain;
-            for (auto it = std::find(calls_.begin(), calls_.end(), name); it != calls_.end(); ++it)
-              chain += "'" + *it + "' -> ";
-            fail(g, i, "package functions call each other in a cycle: " + chain + "'" + name + "'");
-          }
-          if (depth + 1 > kFnMaxInstanceDepth)
-            fail(g, i, "function calls nest deeper than " + std::to_string(kFnMaxInstanceDepth));
-          Frame callee;
-          for (const GraphParam& q : f.inputs) {
-            if (n.inputs.count(q.id)) {
-              callee.vars[q.id] = operand(q.id);
-            } else {
-              auto v = convert_value(q.default_value, q.type);
-              callee.vars[q.id] = constant(v ? *v : zero_value(q.type));
-            }
-          }
-          calls_.push_back(name);
-          CVal r;
-          try {
-            r = graph(f.body, callee, depth + 1);
-          } catch (const UserError& e) {
-            // Errors inside an inlined function say which function and which call.
-            Diagnostic d = e.diagnostic();
-            d.message = "function node " + std::to_string(i) + " (instance) calls '" + name +
-                        "': " + d.message;
-            throw UserError(d);
-          }
-          calls_.pop_back();
-          if (r.type != n.type && !n.data.count(kFnRawTypeKey))
-            fail(g, i,
-                 "function '" + name + "' returns " + std::string(type_name(r.type)) +
-                     ", the call declares " + std::string(type_name(n.type)));
-          return r;
+      if (const FunctionDef* fp = find_package_function(
+              *env_.functions, std::get<std::string>(n.data.at("instance")))) {
+        const FunctionDef& f = *fp;
+        // A call of a function that is being inlined is a cycle (a function graph cannot
+        // recurse: there is no loop construct to stop it); name the whole chain.
+        if (std::find(calls_.begin(), calls_.end(), name) != calls_.end()) {
+          std::string chain;
+          for (auto it = std::find(calls_.begin(), calls_.end(), name); it != calls_.end(); ++it)
+            chain += "'" + *it + "' -> ";
+          fail(g, i, "package functions call each other in a cycle: " + chain + "'" + name + "'");
         }
+        if (depth + 1 > kFnMaxInstanceDepth)
+          fail(g, i, "function calls nest deeper than " + std::to_string(kFnMaxInstanceDepth));
+        Frame callee;
+        for (const GraphParam& q : f.inputs) {
+          if (n.inputs.count(q.id)) {
+            callee.vars[q.id] = operand(q.id);
+          } else {
+            auto v = convert_value(q.default_value, q.type);
+            callee.vars[q.id] = constant(v ? *v : zero_value(q.type));
+          }
+        }
+        calls_.push_back(name);
+        CVal r;
+        try {
+          r = graph(f.body, callee, depth + 1);
+        } catch (const UserError& e) {
+          // Errors inside an inlined function say which function and which call.
+          Diagnostic d = e.diagnostic();
+          d.message = "function node " + std::to_string(i) + " (instance) calls '" + name +
+                      "': " + d.message;
+          throw UserError(d);
+        }
+        calls_.pop_back();
+        if (r.type != n.type && !n.data.count(kFnRawTypeKey))
+          fail(g, i,
+               "function '" + name + "' returns " + std::string(type_name(r.type)) +
+                   ", the call declares " + std::string(type_name(n.type)));
+        return r;
+      }
     return library(g, i, name, t.types[i], operand);
   }
 

@@ -393,24 +393,24 @@ class Checker {
       fail(i, "", "data 'instance' must be the function path (a string)");
     std::string name = instance_callee_name(std::get<std::string>(it->second));
     if (fns_)
-      for (const FunctionDef& f : *fns_)
-        if (f.identifier == name) {
-          for (const auto& [slot, src] : n.inputs) {
-            const GraphParam* p = nullptr;
-            for (const auto& q : f.inputs)
-              if (q.id == slot) p = &q;
-            if (!p) fail(i, slot, "function '" + name + "' has no input '" + slot + "'");
-            if (t.types[src] != p->type)
-              fail(i, slot, "expected " + tn(p->type) + ", got " + tn(t.types[src]));
-          }
-          for (const auto& q : f.inputs) t.slot_types[i][q.id] = q.type;
-          if (n.type != f.type && !n.data.count(kFnRawTypeKey))
-            fail(i, "",
-                 "declares result type " + tn(n.type) + " but function '" + name + "' returns " +
-                     tn(f.type));
-          t.types[i] = f.type;
-          return;
+      if (const FunctionDef* fp = find_package_function(*fns_, std::get<std::string>(it->second))) {
+        const FunctionDef& f = *fp;
+        for (const auto& [slot, src] : n.inputs) {
+          const GraphParam* p = nullptr;
+          for (const auto& q : f.inputs)
+            if (q.id == slot) p = &q;
+          if (!p) fail(i, slot, "function '" + name + "' has no input '" + slot + "'");
+          if (t.types[src] != p->type)
+            fail(i, slot, "expected " + tn(p->type) + ", got " + tn(t.types[src]));
         }
+        for (const auto& q : f.inputs) t.slot_types[i][q.id] = q.type;
+        if (n.type != f.type && !n.data.count(kFnRawTypeKey))
+          fail(i, "",
+               "declares result type " + tn(n.type) + " but function '" + name + "' returns " +
+                   tn(f.type));
+        t.types[i] = f.type;
+        return;
+      }
     // A library function implemented natively: check it as that opcode.
     if (!is_library_function(name))
       fail(i, "",
@@ -467,6 +467,25 @@ bool is_library_function(std::string_view name) {
     if (name == l) return true;
   return false;
 }
+const FunctionDef* find_package_function(const std::vector<FunctionDef>& fns,
+                                         std::string_view path) {
+  // Functions inside package folders are named by their path ("functions/f"), as instance
+  // paths name them; a bare name finds the first function of that name in any folder.
+  std::string_view full = path;
+  if (size_t q = full.find('?'); q != std::string_view::npos) full = full.substr(0, q);
+  for (std::string_view scheme : {"pkg:///", "pkg://"})
+    if (full.substr(0, scheme.size()) == scheme) {
+      full = full.substr(scheme.size());
+      break;
+    }
+  for (const FunctionDef& f : fns)
+    if (f.identifier == full) return &f;
+  const std::string name = instance_callee_name(path);
+  for (const FunctionDef& f : fns)
+    if (instance_callee_name(f.identifier) == name) return &f;
+  return nullptr;
+}
+
 std::string instance_callee_name(std::string_view path) {
   size_t q = path.find('?');
   if (q != std::string_view::npos) path = path.substr(0, q);

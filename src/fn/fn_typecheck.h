@@ -31,6 +31,10 @@ FnTyping typecheck_function(const FunctionGraph& g,
 // The callee name of an instance path: "pkg:///Functions/Math/oneminus?dependency=1" ->
 // "oneminus".
 std::string instance_callee_name(std::string_view path);
+// The package function an instance path calls: the function of that identifier (folders
+// included, "functions/f"), else the first whose last path component is the callee name.
+const FunctionDef* find_package_function(const std::vector<FunctionDef>& fns,
+                                         std::string_view path);
 // Library functions of sbs://functions.sbs that multimat implements natively (Pi, oneminus...).
 bool is_library_function(std::string_view name);
 // switch_float<N>_<K>_inputs of the function library: (N components, K values), else nullopt.

@@ -113,3 +113,36 @@ TEST(Coverage, UsageErrors) {
   EXPECT_NE(m.exit_code, 0);
   EXPECT_NE(m.err.find("neither a file nor a folder"), std::string::npos) << m.err;
 }
+
+TEST(Coverage, PackagePathResolvesCompiledDependencies) {
+  // GBT_Repeater instances graphs of the compiled GBT_Value_Processor_Utilities.sbsar; the
+  // collection holds that package's source (and GBT_Functions, whose functions it calls).
+  const fs::path gbt = kCorpus / "gbtunney__gbt-substance2023/packages";
+  const char* files[] = {"sd-utilities/src/GBT_Repeater.sbs",
+                         "value-processor-utilities/src/GBT_Value_Processor_Utilities.sbs",
+                         "functions/src/GBT_Functions.sbs"};
+  if (!fs::exists(gbt / files[0])) GTEST_SKIP() << "corpus not found";
+  mm::test::TempDir tmp;
+  for (const char* f : files) {
+    fs::create_directories((tmp.path() / f).parent_path());
+    fs::copy_file(gbt / f, tmp.path() / f);
+  }
+  CoverageOptions o;
+  o.inputs = {tmp.path() / "sd-utilities"};
+  o.package_paths = {tmp.path()};
+  o.size_log2 = 6;
+  std::string md = coverage_markdown(run_coverage(o), o);
+  EXPECT_NE(md.find("Package path: '"), std::string::npos) << md;
+  EXPECT_NE(md.find("| src/GBT_Repeater.sbs | GBT_Repeater_Color | 14 | yes |  |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("needs compiled package"), std::string::npos) << md;
+  // Without the source of the compiled package the reason says what is missing.
+  fs::remove_all(tmp.path() / "value-processor-utilities");
+  md = coverage_markdown(run_coverage(o), o);
+  EXPECT_NE(md.find("| src/GBT_Repeater.sbs | GBT_Repeater_Color | 14 | no | needs a package: "
+                    "needs compiled package GBT_Value_Processor_Utilities.sbsar, not in the "
+                    "corpus |"),
+            std::string::npos)
+      << md;
+}

@@ -302,6 +302,20 @@ TEST(FnEval, InstancesInlinePackageFunctions) {
   EXPECT_EQ(ev("instance:float(a=3.0, k=4.0; 'pkg:///f/scale_add')", env), Value(12.5f));
   EXPECT_EQ(ev("instance:float(a=3.0; 'pkg:///f/scale_add')", env), Value(30.5f));  // default k
   EXPECT_EQ(ev("instance:float(a=3.0; 'pkg:///f/twice?dependency=1')", env), Value(6.5f));
+  // Functions in package folders are named by their path, as the instance paths name them
+  // (GBT_Autotransform's 'functions/func_pts_to_pos-size'); the exact path wins over a name.
+  std::vector<FunctionDef> folders = fns;
+  folders[0].identifier = "functions/scale_add";
+  folders[1].identifier = "scale_add";
+  folders[1].inputs = {a};
+  folders[1].body = parse_function("get_float1('a')");
+  FnEnv fenv = params_env();
+  fenv.functions = &folders;
+  EXPECT_EQ(ev("instance:float(a=3.0; 'pkg:///functions/scale_add?dependency=7')", fenv),
+            Value(30.5f));
+  EXPECT_EQ(ev("instance:float(a=3.0; 'pkg:///scale_add?dependency=7')", fenv), Value(3.f));
+  folders.pop_back();
+  EXPECT_EQ(ev("instance:float(a=3.0; 'pkg:///other/scale_add')", fenv), Value(30.5f));
   // Caller variables are not visible inside the callee: there it is undefined (reads 0).
   fns[1].body = parse_function("add(get_float1('outer'), 2.0)");
   std::vector<std::string> undefined;

@@ -237,6 +237,29 @@ TEST(FnNodes, ValueProcessorOutputIsAValueNeverQuantised) {
   EXPECT_EQ(img->at(0, 0)[1], 0.f);
 }
 
+TEST(FnNodes, BoolValueReachesAValueInputAsBool) {
+  // A value processor's bool, read through a declared bool value input ("#flag"), stays a bool
+  // (GBT_Blend_Tools switches read get_bool('#input') of such a processor).
+  Graph g;
+  g.name = "vb";
+  for (const char* cond : {"gt(1.0, 0.5)", "gt(0.5, 1.0)"}) {
+    Node vp;
+    vp.id = std::string("vp") + std::to_string(g.nodes.size());
+    vp.type = "valueprocessor";
+    vp.params["function"] = fn_param(cond);
+    g.nodes.push_back(vp);
+    Node pp = pixel_node("pp" + vp.id, "ifelse(get_bool('#flag'), 0.75, 0.25)", false);
+    pp.inputs["#flag"] = {vp.id, ""};
+    pp.value_inputs["#flag"] = ValueType::Bool;
+    g.nodes.push_back(pp);
+  }
+  Engine e;
+  EvalResult r = e.evaluate(g, small());
+  ASSERT_TRUE(r.ok()) << to_string(r.diagnostics);
+  EXPECT_EQ(r.image(g, "ppvp0")->at(3, 2)[0], 0.75f);
+  EXPECT_EQ(r.image(g, "ppvp2")->at(3, 2)[0], 0.25f);
+}
+
 TEST(FnNodes, BadFunctionsFailTheNodeWithItsField) {
   Graph g;
   g.name = "bad";
