@@ -1,5 +1,6 @@
 #include "synth/prompt.h"
 
+#include <algorithm>
 #include <array>
 
 #include "compact/compact.h"
@@ -20,7 +21,8 @@ constexpr const char* kGraphText = "Graph so far:";
 constexpr const char* kMixedText =
     "Graph so far (parameters omitted; each node is followed by its output types and preview):";
 constexpr const char* kGraphModeText =
-    "Graph so far (picture below); nodes as id: type -> output types:";
+    "Graph so far (picture below); nodes as id: type; in: source -> input, ...; out: output "
+    "types:";
 constexpr const char* kNextText = "Next node:";
 constexpr const char* kDataUriPrefix = "data:image/png;base64,";
 
@@ -33,7 +35,8 @@ const char* mode_instructions(PromptMode mode) {
              "its output types (gray or color) and a 140x140 preview of its first output.";
     case PromptMode::Graph:
       return "The graph so far is given as one picture of its nodes with previews and their "
-             "connections, with the list of node ids, types and output types.";
+             "connections, with the list of node ids, types, connections (source -> input) and "
+             "output types.";
   }
   return "";
 }
@@ -164,7 +167,31 @@ std::string mixed_node_line(const Node& n, const NodeState& s, const Catalog& ca
 }
 
 std::string graph_node_line(const Node& n, const NodeState& s, const Catalog& catalog) {
-  return "- " + n.id + ": " + n.type + " -> " + output_types_text(n, s, catalog);
+  std::string line = "- " + n.id + ": " + n.type;
+  // Output nodes say which map they are (as in mixed mode): a model must know which usages
+  // exist before it may end the graph.
+  if (n.type == "output")
+    for (const char* k : {"usage", "identifier"}) {
+      auto it = n.params.find(k);
+      const std::string* v =
+          it == n.params.end() ? nullptr : std::get_if<std::string>(&it->second.value);
+      if (v && !v->empty()) line += std::string("; ") + k + ": " + *v;
+    }
+  // Connections in the definition's input order (then any other slot, by name).
+  std::vector<std::string> slots;
+  if (const NodeDef* def = node_def(n, catalog))
+    for (const auto& port : def->inputs)
+      if (n.inputs.count(port.name)) slots.push_back(port.name);
+  for (const auto& [slot, c] : n.inputs)
+    if (std::find(slots.begin(), slots.end(), slot) == slots.end()) slots.push_back(slot);
+  std::string in;
+  for (const auto& slot : slots) {
+    const Connection& c = n.inputs.at(slot);
+    in += (in.empty() ? "" : ", ") + c.node + (c.output.empty() ? "" : "." + c.output) + " -> " +
+          slot;
+  }
+  if (!in.empty()) line += "; in: " + in;
+  return line + "; out: " + output_types_text(n, s, catalog);
 }
 
 nlohmann::json build_prompt_messages(const GenerationContext& ctx, const Catalog& catalog,
@@ -272,6 +299,74 @@ void states_from_graph(ParsedPrompt& p, const Catalog& catalog) {
   }
 }
 
+// "- id: type[; usage: U][; identifier: I][; in: src[.out] -> slot, ...]; out: types", as
+// graph_node_line writes it.
+std::pair<Node, NodeState> parse_graph_node_line(const std::string& line) {
+  auto bad = [&]() {
+    return UserError("", "messages",
+                     "bad node line (expected '- id: type; in: source -> input, ...; out: "
+                     "types'): " +
+                         line);
+  };
+  const size_t colon = line.find(": ");
+  const size_t out = line.rfind("; out: ");
+  if (line.rfind("- ", 0) != 0 || colon == std::string::npos || out == std::string::npos ||
+      out < colon)
+    throw bad();
+  Node n;
+  NodeState s;
+  s.color = parse_output_types(line.substr(out + 7), line);
+  // The fields between the type and "; out: ", each introduced by "; key: ".
+  std::string rest = line.substr(colon + 2, out - colon - 2);
+  size_t cut = rest.find("; ");
+  n.id = line.substr(2, colon - 2);
+  n.type = rest.substr(0, cut);
+  if (n.id.empty() || n.type.empty()) throw bad();
+  while (cut != std::string::npos) {
+    const size_t start = cut + 2;
+    const size_t key_end = rest.find(": ", start);
+    if (key_end == std::string::npos) throw bad();
+    const std::string key = rest.substr(start, key_end - start);
+    // A value runs to the next "; key: " of a known key (identifiers are free text).
+    size_t next = std::string::npos;
+    for (const char* k : {"; usage: ", "; identifier: ", "; in: "}) {
+      const size_t at = rest.find(k, key_end + 2);
+      if (at != std::string::npos) next = std::min(next, at);
+    }
+    const std::string value = rest.substr(
+        key_end + 2, next == std::string::npos ? std::string::npos : next - key_end - 2);
+    if (key == "usage" || key == "identifier") {
+      Param prm;
+      prm.value = value;
+      n.params[key] = std::move(prm);
+    } else if (key == "in") {
+      size_t pos = 0;
+      while (pos <= value.size()) {
+        const size_t end = value.find(", ", pos);
+        const std::string item =
+            value.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+        const size_t arrow = item.find(" -> ");
+        if (arrow == std::string::npos || arrow == 0 || arrow + 4 >= item.size()) throw bad();
+        const std::string src = item.substr(0, arrow);
+        const std::string slot = item.substr(arrow + 4);
+        const size_t dot = src.find('.');
+        Connection c;
+        c.node = src.substr(0, dot);
+        if (dot != std::string::npos) c.output = src.substr(dot + 1);
+        if (c.node.empty() || !n.inputs.emplace(slot, c).second) throw bad();
+        if (end == std::string::npos) break;
+        pos = end + 2;
+      }
+    } else {
+      throw bad();
+    }
+    cut = next;
+  }
+  s.id = n.id;
+  s.type = n.type;
+  return {std::move(n), std::move(s)};
+}
+
 }  // namespace
 
 ParsedPrompt parse_prompt(const nlohmann::json& messages, const Catalog& catalog) {
@@ -352,20 +447,14 @@ ParsedPrompt parse_prompt(const nlohmann::json& messages, const Catalog& catalog
       if (lines.empty()) throw UserError("", "messages", "graph prompt without a graph header");
       p.graph.name = graph_name_of(lines[0]);
       for (size_t k = 1; k < lines.size(); ++k) {
-        const std::string& line = lines[k];
-        const size_t colon = line.find(": ");
-        const size_t arrow = line.find(" -> ");
-        if (line.rfind("- ", 0) != 0 || colon == std::string::npos || arrow == std::string::npos ||
-            arrow < colon)
-          throw UserError("", "messages",
-                          "bad node line (expected '- id: type -> types'): " + line);
-        Node n;
-        n.id = line.substr(2, colon - 2);
-        n.type = line.substr(colon + 2, arrow - colon - 2);
-        NodeState s;
-        s.id = n.id;
-        s.type = n.type;
-        s.color = parse_output_types(line.substr(arrow + 4), line);
+        auto [n, s] = parse_graph_node_line(lines[k]);
+        if (p.graph.find(n.id))
+          throw UserError(n.id, "messages", "node id '" + n.id + "' appears twice");
+        for (const auto& [slot, c] : n.inputs)
+          if (!p.graph.find(c.node))
+            throw UserError(n.id, "messages",
+                            "input '" + slot + "' references '" + c.node +
+                                "', which is not an earlier node: " + lines[k]);
         p.graph.nodes.push_back(std::move(n));
         p.nodes.push_back(std::move(s));
       }

@@ -18,7 +18,7 @@
 namespace mm {
 
 // Written first in the system message; bump it whenever the layout below changes.
-inline constexpr const char* kPromptVersion = "multimat-prompt/1";
+inline constexpr const char* kPromptVersion = "multimat-prompt/2";
 
 struct PromptOptions {
   int graph_max_tokens = kDefaultMaxTokens;  // graph mode: picture budget (28x28-pixel tokens)
@@ -51,8 +51,9 @@ std::string graph_prompt_picture(const GenerationContext& ctx,
 std::string prompt_system_text(PromptMode mode);
 
 // The lines a prompt gives for one node: mixed mode's definition without parameters followed by
-// its output types ("- {id: n2, type: blend, in: {...}} # color"), graph mode's id list entry
-// ("- n2: blend -> color").
+// its output types ("- {id: n2, type: blend, in: {...}} # color"), graph mode's list entry with
+// its connections and output types ("- n2: blend; in: n0 -> source, n1 -> destination; out:
+// color"; output nodes add "; usage: U; identifier: I" after the type).
 std::string mixed_node_line(const Node& n, const NodeState& s,
                             const Catalog& catalog = Catalog::builtin());
 std::string graph_node_line(const Node& n, const NodeState& s,
@@ -62,8 +63,9 @@ std::string graph_node_line(const Node& n, const NodeState& s,
 struct ParsedPrompt {
   PromptMode mode = PromptMode::Text;
   std::optional<Image> target;         // decoded target render
-  Graph graph;                         // text: the full graph; mixed: no parameters; graph:
-                                       // ids and types only (connections are in the picture)
+  Graph graph;                         // text: the full graph; mixed and graph: nodes and
+                                       // connections without parameters (outputs keep usage
+                                       // and identifier)
   std::vector<NodeState> nodes;        // one per graph node (previews in mixed mode)
   std::optional<Image> graph_picture;  // graph mode
   // A context pointing into this struct (valid while it lives and is not moved).

@@ -73,7 +73,7 @@ TEST(Prompt, TextModeLayoutAndRoundTrip) {
   const json m = build_prompt_messages(f.ctx(PromptMode::Text, true));
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(m[0]["role"], "system");
-  EXPECT_EQ(m[0]["content"].get<std::string>().rfind("multimat-prompt/1 mode=text\n", 0), 0u);
+  EXPECT_EQ(m[0]["content"].get<std::string>().rfind("multimat-prompt/2 mode=text\n", 0), 0u);
   EXPECT_EQ(part_types(m), (std::vector<std::string>{"text", "image_url", "text", "text"}));
   EXPECT_EQ(m[1]["content"][0]["text"], "Target material (render):");
   const std::string uri = m[1]["content"][1]["image_url"]["url"];
@@ -131,8 +131,10 @@ TEST(Prompt, GraphModePictureWithinBudgetAndIdList) {
   EXPECT_EQ(part_types(m),
             (std::vector<std::string>{"text", "image_url", "text", "image_url", "text"}));
   const std::string list = m[1]["content"][2]["text"];
-  EXPECT_NE(list.find("\n- brick_cell: blend -> gray\n"), std::string::npos);
-  EXPECT_NE(list.find("\n- clouds: clouds_2 -> color"), std::string::npos);
+  EXPECT_NE(list.find("\n- brick_cell: blend; in: white -> source, black -> destination; out: "
+                      "gray\n"),
+            std::string::npos);
+  EXPECT_NE(list.find("\n- clouds: clouds_2; out: color"), std::string::npos);
   const ParsedPrompt p = parse_prompt(m);
   EXPECT_EQ(p.mode, PromptMode::Graph);
   ASSERT_TRUE(p.graph_picture);
@@ -141,13 +143,77 @@ TEST(Prompt, GraphModePictureWithinBudgetAndIdList) {
   EXPECT_GT(p.graph_picture->width(), 100);
   ASSERT_EQ(p.graph.nodes.size(), 9u);
   EXPECT_EQ(p.graph.nodes[2].type, "blend");
-  EXPECT_TRUE(p.graph.nodes[2].inputs.empty());  // connections are in the picture only
+  // Every node's connections and output types come back from the list (parameters do not).
+  for (size_t i = 0; i < 9; ++i) {
+    EXPECT_EQ(p.graph.nodes[i].id, f.graph.nodes[i].id);
+    EXPECT_EQ(p.graph.nodes[i].inputs, f.graph.nodes[i].inputs) << f.graph.nodes[i].id;
+    EXPECT_TRUE(p.graph.nodes[i].params.empty());
+    EXPECT_EQ(p.nodes[i].color, f.states[i].color);
+  }
   // A smaller budget gives a smaller picture.
   PromptOptions small;
   small.graph_max_tokens = 256;
   const ParsedPrompt ps = parse_prompt(
       build_prompt_messages(f.ctx(PromptMode::Graph, false), Catalog::builtin(), small));
   EXPECT_LE(ps.graph_picture->width() * ps.graph_picture->height(), 256 * kVisionTokenPixels);
+}
+
+TEST(Prompt, GraphModeListsOutputsUsagesAndNamedSourcesAndRoundTrips) {
+  // A whole material: output nodes keep usage and identifier, a connection to a named output of
+  // a multi-output node keeps the output's name, a node with no inputs has no "in:" field.
+  const Graph g = read_compact_graph(R"(graph: lines
+nodes:
+- {id: noise, type: perlin_noise}
+- {id: col, type: gradient, in: {input1: noise}}
+- {id: split, type: rgba_split, in: {RGBA: col}}
+- {id: mix, type: blend, in: {source: split.G, destination: noise}}
+- {id: o1, type: output, usage: baseColor, identifier: basecolor, in: {inputNodeOutput: col}}
+)");
+  std::vector<NodeState> states;
+  for (const Node& n : g.nodes) {
+    NodeState s;
+    s.id = n.id;
+    s.type = n.type;
+    const NodeDef* def = Catalog::builtin().find(n.type);
+    for (size_t k = 0; k < def->outputs.size(); ++k) s.color.push_back(n.id == "col");
+    states.push_back(std::move(s));
+  }
+  GenerationContext c;
+  c.mode = PromptMode::Graph;
+  c.graph = &g;
+  c.nodes = states;
+  const json m = build_prompt_messages(c);
+  EXPECT_EQ(m[0]["content"].get<std::string>().rfind("multimat-prompt/2 mode=graph\n", 0), 0u);
+  const std::string list = m[1]["content"][0]["text"];
+  EXPECT_EQ(list,
+            "Graph so far (picture below); nodes as id: type; in: source -> input, ...; out: "
+            "output types:\ngraph: lines\n"
+            "- noise: perlin_noise; out: gray\n"
+            "- col: gradient; in: noise -> input1; out: color\n"
+            "- split: rgba_split; in: col -> RGBA; out: R=gray, G=gray, B=gray, A=gray\n"
+            "- mix: blend; in: split.G -> source, noise -> destination; out: gray\n"
+            "- o1: output; usage: baseColor; identifier: basecolor; in: col -> inputNodeOutput; "
+            "out: gray");
+  const ParsedPrompt p = parse_prompt(m);
+  ASSERT_EQ(p.graph.nodes.size(), g.nodes.size());
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    EXPECT_EQ(p.graph.nodes[i].type, g.nodes[i].type);
+    EXPECT_EQ(p.graph.nodes[i].inputs, g.nodes[i].inputs) << g.nodes[i].id;
+    EXPECT_EQ(p.nodes[i].color, states[i].color) << g.nodes[i].id;
+  }
+  EXPECT_EQ(std::get<std::string>(p.graph.nodes[4].params.at("usage").value), "baseColor");
+  EXPECT_EQ(std::get<std::string>(p.graph.nodes[4].params.at("identifier").value), "basecolor");
+  EXPECT_EQ(p.graph.nodes[4].params.size(), 2u);
+  // Malformed or dangling lines are refused.
+  for (const std::string bad_line :
+       {"- mix: blend; in: ghost -> source; out: gray", "- mix: blend; in: noise source; out: gray",
+        "- mix: blend; colour: red; out: gray", "- mix: blend -> gray", "- mix: blend; out: pink",
+        "- noise: blend; out: gray"}) {
+    json b = m;
+    std::string text = b[1]["content"][0]["text"];
+    b[1]["content"][0]["text"] = text.substr(0, text.find("\n- o1")) + "\n" + bad_line;
+    EXPECT_THROW(parse_prompt(b), UserError) << bad_line;
+  }
 }
 
 TEST(Prompt, GraphPictureFastPngHasCairosPixels) {
@@ -215,7 +281,7 @@ TEST(Prompt, EmptyGraphTrainingExampleAndCompletionString) {
 
   const Fixture f = make_fixture();
   const std::string s = build_prompt_text(f.ctx(PromptMode::Text, false));
-  EXPECT_EQ(s.rfind("multimat-prompt/1 mode=text\n", 0), 0u);
+  EXPECT_EQ(s.rfind("multimat-prompt/2 mode=text\n", 0), 0u);
   EXPECT_EQ(s.substr(s.size() - 11), "Next node:\n");
   EXPECT_EQ(parse_prompt_text(s).graph, f.graph);
   EXPECT_THROW(build_prompt_text(f.ctx(PromptMode::Mixed, false)), UserError);
