@@ -106,20 +106,15 @@ class Search {
   }
 
   SearchResult run() {
-    if (o_.log) {
-      LogEntry e;
-      e.event = "start";
+    log_event("start", [&](LogEntry& e) {
       e.graph_name = o_.graph_name;
       e.mode = prompt_mode_name(o_.mode);
       e.state = 0;
-      o_.log->add(std::move(e));
-    }
+    });
     SearchResult r = o_.tree_search ? tree_search() : whole_graphs();
     stats_.seconds = since(t0_);
     r.stats = stats_;
-    if (o_.log) {
-      LogEntry e;
-      e.event = "summary";
+    log_event("summary", [&](LogEntry& e) {
       e.state = final_state_;
       e.outcome = r.valid ? "valid" : "failed";
       e.error = r.failure;
@@ -144,12 +139,21 @@ class Search {
                  {"repaired_deletion_pct", s.repaired_deletion_pct()},
                  {"repaired_conversion_pct", s.repaired_conversion_pct()}};
       e.nodes = r.graph.nodes.size();
-      o_.log->add(std::move(e));
-    }
+    });
     return r;
   }
 
  private:
+  // Appends one log entry (when logging): `fill` sets the event's fields beyond its name.
+  template <class Fill>
+  void log_event(const char* event, Fill&& fill) {
+    if (!o_.log) return;
+    LogEntry e;
+    e.event = event;
+    fill(e);
+    o_.log->add(std::move(e));
+  }
+
   // ---- limits, model calls, progress -------------------------------------------------------
   std::string limit_reached() const {
     if (stats_.samples >= o_.max_samples)
@@ -206,16 +210,13 @@ class Search {
       ++stats_.model_errors;
       ++model_errors_;
       error = ex.what();
-      if (o_.log) {
-        LogEntry e;
-        e.event = "model_error";
+      log_event("model_error", [&](LogEntry& e) {
         e.step = step;
         e.parent = s.id;
         e.error = error;
         e.nodes = s.groups();
         e.model_seconds = model_seconds;
-        o_.log->add(std::move(e));
-      }
+      });
       return std::nullopt;
     }
   }
@@ -334,27 +335,25 @@ class Search {
 
   void log_attempt(const State& from, int step, const std::string& text, const Attempt& a,
                    int new_state, int nodes, double model_seconds, double distance) {
-    if (!o_.log) return;
-    LogEntry e;
-    e.event = "attempt";
-    e.step = step;
-    e.parent = from.id;
-    e.state = new_state;
-    e.candidate = text;
-    e.outcome = a.outcome == Outcome::Accepted   ? "accepted"
-                : a.outcome == Outcome::Rejected ? "rejected"
-                : a.outcome == Outcome::End      ? "end"
-                                                 : "end_rejected";
-    e.error = a.error;
-    for (const auto& r : a.repair.records)
-      e.repairs.push_back({repair_kind_name(r.kind), r.field, r.detail, r.inserted_node});
-    e.node_text = a.node_text;
-    e.nodes = nodes;
-    e.executed = a.executed;
-    e.seconds = a.seconds;
-    e.model_seconds = model_seconds;
-    e.distance = distance;
-    o_.log->add(std::move(e));
+    log_event("attempt", [&](LogEntry& e) {
+      e.step = step;
+      e.parent = from.id;
+      e.state = new_state;
+      e.candidate = text;
+      e.outcome = a.outcome == Outcome::Accepted   ? "accepted"
+                  : a.outcome == Outcome::Rejected ? "rejected"
+                  : a.outcome == Outcome::End      ? "end"
+                                                   : "end_rejected";
+      e.error = a.error;
+      for (const auto& r : a.repair.records)
+        e.repairs.push_back({repair_kind_name(r.kind), r.field, r.detail, r.inserted_node});
+      e.node_text = a.node_text;
+      e.nodes = nodes;
+      e.executed = a.executed;
+      e.seconds = a.seconds;
+      e.model_seconds = model_seconds;
+      e.distance = distance;
+    });
   }
 
   // ---- backtracking ----------------------------------------------------------------------------
@@ -378,16 +377,13 @@ class Search {
     stats_.discarded += drop;
     s.calls = 0;
     if (o_.target) s.distance = score(s);
-    if (o_.log) {
-      LogEntry e;
-      e.event = "backtrack";
+    log_event("backtrack", [&](LogEntry& e) {
       e.parent = from;
       e.state = s.id;
       e.dropped = drop;
       e.backtrack_index = s.bt_i;
       e.nodes = s.groups();
-      o_.log->add(std::move(e));
-    }
+    });
   }
 
   // ---- inverse scoring -------------------------------------------------------------------------
@@ -543,15 +539,12 @@ class Search {
     int graph_nodes = 0;  // generated nodes of the graph being sampled
     auto restart = [&](const std::string& why) {
       stats_.discarded += graph_nodes;
-      if (o_.log) {
-        LogEntry e;
-        e.event = "restart";
+      log_event("restart", [&](LogEntry& e) {
         e.parent = s.id;
         e.state = 0;
         e.error = why;
         e.nodes = graph_nodes;
-        o_.log->add(std::move(e));
-      }
+      });
       s = State{};
       s.graph.name = o_.graph_name;
       graph_nodes = 0;
@@ -596,23 +589,20 @@ class Search {
         } catch (const std::exception& ex) {
           a.error = std::string("parse: ") + ex.what();
         }
-        if (o_.log) {
-          LogEntry e;
-          e.event = "attempt";
+        // The state id advances with or without a log (the log only records it).
+        const int parent = s.id;
+        if (a.outcome == Outcome::Accepted) s.id = ++last_state_;
+        log_event("attempt", [&](LogEntry& e) {
           e.step = step;
-          e.parent = s.id;
+          e.parent = parent;
           e.candidate = text;
           e.outcome = a.outcome == Outcome::Accepted ? "unchecked" : "rejected";
           e.error = a.error;
           e.node_text = a.node_text;
-          if (a.outcome == Outcome::Accepted) {
-            e.state = ++last_state_;
-            s.id = e.state;
-          }
+          if (a.outcome == Outcome::Accepted) e.state = s.id;
           e.nodes = graph_nodes;
           e.model_seconds = model_seconds;
-          o_.log->add(std::move(e));
-        }
+        });
         if (a.outcome != Outcome::Accepted) {
           ++stats_.graphs_sampled;
           restart(a.error);
@@ -647,9 +637,7 @@ class Search {
           why = std::string("execution: ") + ex.what();
         }
       }
-      if (o_.log) {
-        LogEntry e;
-        e.event = "attempt";
+      log_event("attempt", [&](LogEntry& e) {
         e.step = step;
         e.parent = s.id;
         e.candidate = text;
@@ -657,8 +645,7 @@ class Search {
         e.error = why;
         e.nodes = graph_nodes;
         e.model_seconds = model_seconds;
-        o_.log->add(std::move(e));
-      }
+      });
       if (why.empty()) {
         r.graph = s.graph;
         r.valid = true;
