@@ -1,6 +1,7 @@
 #include "dataset/prep.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -113,8 +114,12 @@ void compact_function(FunctionGraph& fn) {
 
 // Binds the sub-graph parameter reads of `fn`: constants become constant nodes, dynamic
 // instance values are spliced in. Throws Reject when a read cannot be bound exactly.
+// Gives a string value a parameter of the parent graph and returns its identifier: function
+// graphs have no string constant, so a bound string is read from there.
+using StringParamFn = std::function<std::string(const std::string& name, const std::string& v)>;
+
 FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string, Binding>& b,
-                            const std::string& where) {
+                            const std::string& where, const StringParamFn& string_param = {}) {
   std::set<std::string> set_names;
   for (const FnNode& n : fn.nodes)
     if (n.op == "set")
@@ -133,6 +138,11 @@ FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string,
     if (!name || set_names.count(*name)) continue;
     auto it = b.find(*name);
     if (it == b.end()) continue;
+    if (!it->second.function && string_param && r.nodes[k].op == "get_string")
+      if (auto* sv = std::get_if<std::string>(&it->second.value)) {
+        r.nodes[k].data[r.nodes[k].op] = string_param(*name, *sv);
+        continue;
+      }
     if (!it->second.function)
       reject("cannot bind", where + ": the value of parameter '" + *name +
                                 "' does not convert to the type read (" +
@@ -304,6 +314,21 @@ class Prep {
       bind[p.id] = std::move(b);
     }
 
+    // Bound strings become parameters of the parent graph (one per instance and name).
+    std::map<std::string, std::string> string_ids;
+    StringParamFn string_param = [&](const std::string& name, const std::string& v) {
+      if (auto it = string_ids.find(name); it != string_ids.end()) return it->second;
+      std::string id = inst.id + "__" + name;
+      for (int k = 2; g.find_param(id); ++k) id = inst.id + "__" + name + "_" + std::to_string(k);
+      GraphParam gp;
+      gp.id = id;
+      gp.type = ValueType::String;
+      gp.default_value = v;
+      gp.doc = "Value of parameter '" + name + "' of inlined sub-graph instance " + inst.id;
+      g.params.push_back(std::move(gp));
+      return string_ids[name] = id;
+    };
+
     std::set<std::string> used;
     for (const Node& n : g.nodes) used.insert(n.id);
     std::map<std::string, std::string> new_id;
@@ -398,15 +423,15 @@ class Prep {
       for (auto& [slot, c] : m.inputs) c = map_conn(c);
       for (auto& [name, p] : m.params)
         if (p.function)
-          p.function = std::make_shared<const FunctionGraph>(
-              bind_function(*p.function, bind, where + ", node " + n.id + ", " + name));
+          p.function = std::make_shared<const FunctionGraph>(bind_function(
+              *p.function, bind, where + ", node " + n.id + ", " + name, string_param));
       if (m.fxmap) {
         auto fx = std::make_shared<FxMap>(*m.fxmap);
         for (auto& fxn : fx->nodes)
           for (auto& [name, fn] : fxn.dynamic)
             if (fn)
-              fn = std::make_shared<const FunctionGraph>(
-                  bind_function(*fn, bind, where + ", node " + n.id + ", fx-map " + name));
+              fn = std::make_shared<const FunctionGraph>(bind_function(
+                  *fn, bind, where + ", node " + n.id + ", fx-map " + name, string_param));
         m.fxmap = fx;
       }
       out.push_back(std::move(m));

@@ -183,6 +183,49 @@ TEST(Prep, InlinesHimselfSubgraphWithConstantParameter) {
   EXPECT_NEAR(px[2], 0.25f, 1e-3f);
 }
 
+TEST(Prep, BoundStringParameterBecomesAParentParameter) {
+  // Function graphs have no string constant: a string bound to a sub-graph parameter that a
+  // function reads (a text node's text, as in GBT_Debug_Map) is read from a new parameter of
+  // the parent graph, one per instance and name.
+  Param k;
+  k.value = 0.75f;
+  Package p = mix_package(k);
+  Graph& sub = p.graphs[1];
+  GraphParam label;
+  label.id = "label";
+  label.type = ValueType::String;
+  label.default_value = std::string("default");
+  sub.params.push_back(label);
+  Node t;
+  t.id = "text_1";
+  t.type = "text";
+  t.params["text"].value = std::string();
+  t.params["text"].function = fn("get_string('label')");
+  sub.nodes.insert(sub.nodes.begin(), t);
+  p.graphs[0].nodes[2].params["label"].value = std::string("hello");
+  PrepPackage pp;
+  pp.package = &p;
+  pp.key = "pkg.sbs";
+  PrepGraphResult r = inline_sub_graphs(pp, p.graphs[0], {});
+  ASSERT_TRUE(r.kept) << r.reason;
+  const GraphParam* gp = r.graph.find_param("mix_1__label");
+  ASSERT_NE(gp, nullptr);
+  EXPECT_EQ(gp->type, ValueType::String);
+  EXPECT_EQ(gp->default_value, Value(std::string("hello")));
+  const Node* tn = r.graph.find("mix_1__text_1");
+  ASSERT_NE(tn, nullptr);
+  const FunctionGraph& f = *tn->params.at("text").function;
+  ASSERT_EQ(f.nodes.size(), 1u);
+  EXPECT_EQ(f.nodes[0].op, "get_string");
+  EXPECT_EQ(f.nodes[0].data.at("get_string"), Value(std::string("mix_1__label")));
+  // Unbound, the sub-graph's default is the parent parameter's value.
+  p.graphs[0].nodes[2].params.erase("label");
+  r = inline_sub_graphs(pp, p.graphs[0], {});
+  ASSERT_TRUE(r.kept) << r.reason;
+  ASSERT_NE(r.graph.find_param("mix_1__label"), nullptr);
+  EXPECT_EQ(r.graph.find_param("mix_1__label")->default_value, Value(std::string("default")));
+}
+
 TEST(Prep, UnsetParameterTakesSubgraphDefault) {
   Package p = mix_package(std::nullopt);
   auto r = prep(p, p.graphs[0]);
