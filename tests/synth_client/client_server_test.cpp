@@ -18,6 +18,7 @@
 #include "models/openai_server.h"
 #include "support/test_images.h"
 #include "synth/grammar.h"
+#include "synth_client/prompt_fixture.h"
 
 namespace mm {
 namespace {
@@ -59,35 +60,13 @@ class EchoModel : public Model {
   uint64_t last_seed = 0;
 };
 
-struct Scene {
-  Graph graph;
-  std::vector<NodeState> states;
-  Image target =
-      test::color_image(32, 32, [](int x, int, int k) { return k == 3 ? 1.f : x / 31.f; });
-  GenerationContext ctx(PromptMode mode, bool with_target) const {
-    GenerationContext c;
-    c.mode = mode;
-    c.graph = &graph;
-    c.nodes = states;
-    c.target = with_target ? &target : nullptr;
-    return c;
-  }
-};
+using Scene = test::PromptScene;
 
 Scene make_scene() {
-  Scene s;
-  s.graph = read_compact_graph(read_file(fs::path(MM_SOURCE_DIR) / "examples/brick_wall.yaml"));
-  s.graph.nodes.resize(5);
-  for (const Node& n : s.graph.nodes) {
-    NodeState st;
-    st.id = n.id;
-    st.type = n.type;
-    st.color = {false};
-    st.preview = std::make_shared<Image>(test::color_image(
-        140, 140, [](int x, int y, int k) { return k == 3 ? 1.f : (x ^ y) / 255.f; }));
-    s.states.push_back(std::move(st));
-  }
-  return s;
+  return test::brick_wall_scene(
+      5, 32, [](int x, int, int k) { return k == 3 ? 1.f : x / 31.f; },
+      [](int, int x, int y, int k) { return k == 3 ? 1.f : (x ^ y) / 255.f; },
+      [](int) { return false; });
 }
 
 OpenAIClientOptions fast_client(const std::string& url) {

@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "support/test_images.h"
 #include "synth/prompt.h"
+#include "synth_client/prompt_fixture.h"
 #include "viz/draw.h"
 #include "viz/layout.h"
 
@@ -20,41 +21,17 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-struct Fixture {
-  Graph graph;
-  Image target;
-  std::vector<NodeState> states;
-  GenerationContext ctx(PromptMode mode, bool with_target) const {
-    GenerationContext c;
-    c.mode = mode;
-    c.graph = &graph;
-    c.nodes = states;
-    c.target = with_target ? &target : nullptr;
-    return c;
-  }
-};
+using Fixture = test::PromptScene;
 
 // The first 9 nodes of the brick wall, each with a 140² preview and its output type.
 Fixture make_fixture() {
-  Fixture f;
-  const Graph full = read_compact_graph(
-      read_file(fs::path(MM_SOURCE_DIR) / "examples/brick_wall.yaml"), Catalog::builtin());
-  f.graph = full;
-  f.graph.nodes.resize(9);
-  f.target = test::color_image(64, 64, [](int x, int y, int k) {
-    return k == 3 ? 1.f : (k == 0 ? x / 63.f : k == 1 ? y / 63.f : 0.5f);
-  });
-  for (size_t i = 0; i < f.graph.nodes.size(); ++i) {
-    NodeState s;
-    s.id = f.graph.nodes[i].id;
-    s.type = f.graph.nodes[i].type;
-    s.color = {i == 8};  // clouds_2 shown as colour to check the flag travels
-    s.preview = std::make_shared<Image>(test::color_image(140, 140, [i](int x, int, int k) {
-      return k == 3 ? 1.f : float((x + 10 * i) % 140) / 139.f;
-    }));
-    f.states.push_back(std::move(s));
-  }
-  return f;
+  return test::brick_wall_scene(
+      9, 64,
+      [](int x, int y, int k) {
+        return k == 3 ? 1.f : (k == 0 ? x / 63.f : k == 1 ? y / 63.f : 0.5f);
+      },
+      [](int i, int x, int, int k) { return k == 3 ? 1.f : float((x + 10 * i) % 140) / 139.f; },
+      [](int i) { return i == 8; });  // clouds_2 shown as colour to check the flag travels
 }
 
 std::vector<std::string> part_types(const json& messages) {
