@@ -1,6 +1,10 @@
 // Library blurs: Blur HQ, Anisotropic Blur, Highpass, Luminance Highpass, Slope Blur and
 // Non-uniform Blur (grayscale and colour variants share one implementation each).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
@@ -117,49 +121,79 @@ void slope_blur_impl(NodeContext& c, const Image& in, int mode, int blur_mode) {
   // Per-step displacement in pixels: the atomic Warp's intensity / 256 x N^2 x delta.
   const float kx = static_cast<float>(intensity / samples / 256.0 * w * w);
   const float ky = static_cast<float>(intensity / samples / 256.0 * h * h);
-  std::vector<float> dx(static_cast<size_t>(w) * h), dy(dx.size());
+  // Every step samples the previous step's image at the same positions: the bilinear taps
+  // (corner index, wrap flags, weights, as libf::tap_wrap computes them) are resolved once, and
+  // each step is then a plain gather. With a strong or noisy Effect the positions scatter over
+  // the whole image, so the steps are bound by memory latency; the floor, clamp and modulo of
+  // the taps would otherwise be paid Samples times per pixel.
+  const size_t n = static_cast<size_t>(w) * h;
+  MM_INTERNAL_ASSERT(n < (size_t{1} << 30));  // packed corner indices (sizes stop at 8192²)
+  std::vector<uint32_t> corner(n);
+  std::vector<float> fxw(n), fyw(n);
+  constexpr uint32_t kWrapX = 1u << 30, kWrapY = 1u << 31, kIndex = kWrapX - 1;
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* g = effect->row(y);
       const float* gu = effect->row(wrap_index(y - 1, h));
       for (int x = 0; x < w; ++x) {
         const size_t i = static_cast<size_t>(y) * w + x;
-        dx[i] = (g[x] - g[x == 0 ? w - 1 : x - 1]) * kx;
-        dy[i] = (g[x] - gu[x]) * ky;
+        const float fx = x + (g[x] - g[x == 0 ? w - 1 : x - 1]) * kx;
+        const float fy = y + (g[x] - gu[x]) * ky;
+        const float flx = std::floor(fx), fly = std::floor(fy);
+        int tx0 = static_cast<int>(std::clamp(flx, -1e8f, 1e8f));
+        int ty0 = static_cast<int>(std::clamp(fly, -1e8f, 1e8f));
+        tx0 = tx0 >= 0 && tx0 < w ? tx0 : wrap_index(tx0, w);
+        ty0 = ty0 >= 0 && ty0 < h ? ty0 : wrap_index(ty0, h);
+        corner[i] = static_cast<uint32_t>(static_cast<size_t>(ty0) * w + tx0) |
+                    (tx0 + 1 == w ? kWrapX : 0u) | (ty0 + 1 == h ? kWrapY : 0u);
+        fxw[i] = fx - flx;
+        fyw[i] = fy - fly;
       }
     }
   });
-  Image cur = in;
-  Image next = Image::uninitialized(w, h, C);
+  const int64_t wrap_x = 1 - static_cast<int64_t>(w);
+  const int64_t wrap_y = (1 - static_cast<int64_t>(h)) * w;
+  const float inv = mode == blur_mode ? 1.f / static_cast<float>(samples) : 1.f;
   Image acc = Image::uninitialized(w, h, C);
+  // Steps ping-pong between two buffers; the first reads the source itself.
+  Image bufs[2];
+  if (samples > 1) bufs[0] = Image::uninitialized(w, h, C);
+  if (samples > 2) bufs[1] = Image::uninitialized(w, h, C);
   for (int s = 0; s < samples; ++s) {
+    const float* src = s == 0 ? in.data() : bufs[(s - 1) & 1].data();
+    // The last step's warped image is only accumulated.
+    float* dst = s + 1 < samples ? bufs[s & 1].data() : nullptr;
+    const bool last = s + 1 == samples;
     parallel_rows(c.pool, h, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y) {
-        float* o = next.row(y);
-        float* a = acc.row(y);
-        for (int x = 0; x < w; ++x) {
-          const size_t i = static_cast<size_t>(y) * w + x;
-          libf::tap_wrap<C>(cur, x + dx[i], y + dy[i], o + x * C);
-          for (int k = 0; k < C; ++k) {
-            const float v = o[x * C + k];
-            float& t = a[x * C + k];
-            if (s == 0)
-              t = v;
-            else if (mode == 5)
-              t = std::max(t, v);
-            else if (mode == 6)
-              t = std::min(t, v);
-            else
-              t += v;
-          }
+      for (size_t i = static_cast<size_t>(y0) * w; i < static_cast<size_t>(y1) * w; ++i) {
+        const uint32_t q = corner[i];
+        const int64_t i00 = q & kIndex;
+        const int64_t ox = (q & kWrapX) ? wrap_x : 1, oy = (q & kWrapY) ? wrap_y : w;
+        const float* p00 = src + i00 * C;
+        const float* p10 = src + (i00 + ox) * C;
+        const float* p01 = src + (i00 + oy) * C;
+        const float* p11 = src + (i00 + oy + ox) * C;
+        const float tx = fxw[i], ty = fyw[i];
+        float* a = acc.data() + i * C;
+        for (int k = 0; k < C; ++k) {
+          const float top = p00[k] + (p10[k] - p00[k]) * tx;
+          const float bot = p01[k] + (p11[k] - p01[k]) * tx;
+          const float v = top + (bot - top) * ty;
+          if (dst) dst[i * C + k] = v;
+          float t;
+          if (s == 0)
+            t = v;
+          else if (mode == 5)
+            t = std::max(a[k], v);
+          else if (mode == 6)
+            t = std::min(a[k], v);
+          else
+            t = a[k] + v;
+          // The mean's division folded into the last step (the same float operations).
+          a[k] = last && mode == blur_mode ? t * inv : t;
         }
       }
     });
-    std::swap(cur, next);
-  }
-  if (mode == blur_mode) {
-    const float inv = 1.f / static_cast<float>(samples);
-    for (size_t i = 0, n = acc.size(); i < n; ++i) acc.data()[i] *= inv;
   }
   c.set_output(0, std::make_shared<Image>(std::move(acc)));
 }

@@ -2,7 +2,9 @@
 // Occlusion (HBAO and the deprecated multi-scale one), Curvature, Curvature Sobel, Curvature
 // Smooth and Facing Normal. Normals are tangent-space RGB = n / 2 + 0.5; DirectX (green points
 // down the image) unless the node's format says OpenGL. Every neighbour wraps.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
@@ -116,27 +118,52 @@ void hbao(NodeContext& c) {
   }
   Image& out = c.new_output_uninit(0);
   const float inv_dirs = 1.f / static_cast<float>(dirs);
+  // Row by row, direction by direction, level by level, so that the per-row work of a tap (its
+  // level rows and vertical weight) is hoisted out of the pixel loop and the running maximum and
+  // the occlusion sum run over contiguous rows. Every pixel's value is computed by the same
+  // float operations in the same order as a per-pixel loop (the division by the tap distance,
+  // a power of two, is an exact multiplication by its inverse).
   parallel_rows(c.pool, h, [&](int y0, int y1) {
+    std::vector<float> smax(w), occ(w);
     for (int y = y0; y < y1; ++y) {
       const float* r = in.row(y);
-      float* o = out.row(y);
-      for (int x = 0; x < w; ++x) {
-        const float h0 = r[x];
-        float occ = 0.f;
-        for (int d = 0; d < dirs; ++d) {
-          float smax = 0.f;
-          for (const Level& l : used) {
-            // Level pixel centres sit at (i + 0.5) 2^k - 0.5 in base pixels.
-            const float fx = (x + 0.5f + l.dist * dx[d]) * l.scale - 0.5f;
-            const float fy = (y + 0.5f + l.dist * dy[d]) * l.scale - 0.5f;
-            const float s = (libf::tap_wrap1(*l.img, fx, fy) - h0) / l.dist * l.weight;
-            smax = std::max(smax, s);
+      std::fill(occ.begin(), occ.end(), 0.f);
+      for (int d = 0; d < dirs; ++d) {
+        std::fill(smax.begin(), smax.end(), 0.f);
+        for (const Level& l : used) {
+          const Image& img = *l.img;
+          const int lw = img.width(), lh = img.height();
+          // Level pixel centres sit at (i + 0.5) 2^k - 0.5 in base pixels.
+          const float fy = (y + 0.5f + l.dist * dy[d]) * l.scale - 0.5f;
+          const float fly = std::floor(fy);
+          const float ty = fy - fly;
+          int ya = static_cast<int>(std::clamp(fly, -1e8f, 1e8f));
+          ya = ya >= 0 && ya < lh ? ya : wrap_index(ya, lh);
+          const float* r0 = img.row(ya);
+          const float* r1 = img.row(ya + 1 == lh ? 0 : ya + 1);
+          const float ox = l.dist * dx[d], scale = l.scale;
+          const float inv_dist = 1.f / l.dist, weight = l.weight;
+          float* m = smax.data();
+          for (int x = 0; x < w; ++x) {
+            const float fx = (x + 0.5f + ox) * scale - 0.5f;
+            const float flx = std::floor(fx);
+            const float tx = fx - flx;
+            int x0 = static_cast<int>(std::clamp(flx, -1e8f, 1e8f));
+            x0 = x0 >= 0 && x0 < lw ? x0 : wrap_index(x0, lw);
+            const int x1 = x0 + 1 == lw ? 0 : x0 + 1;
+            const float ta = r0[x0] + (r0[x1] - r0[x0]) * tx;
+            const float tb = r1[x0] + (r1[x1] - r1[x0]) * tx;
+            const float v = ta + (tb - ta) * ty;
+            m[x] = std::max(m[x], (v - r[x]) * inv_dist * weight);
           }
-          const float s = smax * depth;
-          occ += s / std::sqrt(s * s + 1.f);
         }
-        o[x] = 1.f - occ * inv_dirs;
+        for (int x = 0; x < w; ++x) {
+          const float s = smax[x] * depth;
+          occ[x] += s / std::sqrt(s * s + 1.f);
+        }
       }
+      float* o = out.row(y);
+      for (int x = 0; x < w; ++x) o[x] = 1.f - occ[x] * inv_dirs;
     }
   });
 }
