@@ -18,10 +18,10 @@ note: >-
   reference lists add and max only). The per-channel colour randomisation is [uncertain]. Legacy
   packages (pkg://tile_generator_color of tile_generator_color.sbs) used Nb_X, Nb_Y, Middle_Size
   and Pattern_Type, accepted as aliases; whether Pattern_Type indices match the current pattern
-  enum is [uncertain]; their Source input slot does not exist here.
+  enum is [uncertain]; their Source input is pattern_input_1.
 inputs:
   - {name: background, type: color, doc: "Optional background image (replaces background_color)"}
-  - {name: pattern_input_1, type: color, doc: "Colour pattern image 1 (pattern = image)"}
+  - {name: pattern_input_1, type: color, doc: "Colour pattern image 1 (pattern = image)", aliases: [Source]}
   - {name: pattern_input_2, type: color, doc: "Colour pattern image 2"}
   - {name: pattern_input_3, type: color, doc: "Colour pattern image 3"}
   - {name: pattern_input_4, type: color, doc: "Colour pattern image 4"}

@@ -80,6 +80,12 @@ const PortDef* NodeDef::find_output_or_alias(std::string_view n) const {
     if (std::find(p.aliases.begin(), p.aliases.end(), n) != p.aliases.end()) return &p;
   return nullptr;
 }
+const PortDef* NodeDef::find_input_or_alias(std::string_view n) const {
+  if (const PortDef* p = find_input(n)) return p;
+  for (const auto& p : inputs)
+    if (std::find(p.aliases.begin(), p.aliases.end(), n) != p.aliases.end()) return &p;
+  return nullptr;
+}
 int NodeDef::input_index(std::string_view n) const {
   for (size_t i = 0; i < inputs.size(); ++i)
     if (inputs[i].name == n) return static_cast<int>(i);
@@ -396,6 +402,10 @@ struct Loader {
       for (const auto& a : o.aliases)
         if (d.find_output(a))
           error("outputs." + o.name + ".aliases", "alias '" + a + "' is also an output name", y);
+    for (const auto& in : d.inputs)
+      for (const auto& a : in.aliases)
+        if (d.find_input(a))
+          error("inputs." + in.name + ".aliases", "alias '" + a + "' is also an input name", y);
     return d;
   }
 };

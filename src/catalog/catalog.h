@@ -96,6 +96,7 @@ struct NodeDef {
   // Same, also matching a former name (`aliases`); for readers of older files.
   const ParamDef* find_param_or_alias(std::string_view name) const;
   const PortDef* find_output_or_alias(std::string_view name) const;
+  const PortDef* find_input_or_alias(std::string_view name) const;
   int input_index(std::string_view name) const;   // -1 if absent
   int output_index(std::string_view name) const;  // -1 if absent
   const PortDef* primary_input() const;

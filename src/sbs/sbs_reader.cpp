@@ -811,6 +811,10 @@ class Reader {
       for (auto conns : {node_els[i].child("connections"), node_els[i].child("connexions")})
         for (auto c : conns.children()) {
           std::string slot = child_v(c, "identifier");
+          // A former slot name (catalog input `aliases`) maps to the current one.
+          if (!node.custom_def)
+            if (const NodeDef* nd = node_def(node, cat_))
+              if (const PortDef* in = nd->find_input_or_alias(slot)) slot = in->name;
           std::string ref = child_v(c, "connRef");
           auto it = node_by_uid.find(ref);
           if (it == node_by_uid.end()) fail(node.id, slot, "connection to missing node uid " + ref);
@@ -870,7 +874,7 @@ class Reader {
     for (auto conns : {cn.child("connections"), cn.child("connexions")})
       for (auto c : conns.children()) {
         std::string slot = child_v(c, "identifier");
-        if (!is_value_slot(slot) && !def.find_input(slot)) return false;
+        if (!is_value_slot(slot) && !def.find_input_or_alias(slot)) return false;
       }
     if (out_names.size() > def.outputs.size()) return false;
     if (def.outputs.size() > 1)
