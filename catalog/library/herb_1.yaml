@@ -18,7 +18,7 @@ note: >-
 outputs:
   - {name: output, type: gray, doc: "The blades"}
 params:
-  - {name: Tiling, type: int, default: 1, min: 1, max: 16, hard_min: 1, hard_max: 64,
+  - {name: Tiling, type: int, default: 1, min: 1, max: 8, hard_min: 1, hard_max: 16,
      doc: "Number of repeats of the blade layout along each side"}
   - {name: density, type: float, default: 0.6, min: 0, max: 1,
      doc: "Share of the blade slots holding a blade"}

@@ -26,11 +26,12 @@ float finite(const NodeContext& c, const char* name) {
 }
 
 void herb_1(NodeContext& c) {
-  const int n = lib::grid_param(c, "Tiling", 1, 64) * 12;  // lattice cells per side
+  const int n = lib::grid_param(c, "Tiling", 1, 16) * 12;  // lattice cells per side
   const float density = clamp01(finite(c, "density"));
-  const float length = std::max(finite(c, "blade_length"), 0.f);
+  // Bounded far beyond the documented ranges so the binning stays finite.
+  const float length = std::clamp(finite(c, "blade_length"), 0.f, 4.f);
   const float length_random = clamp01(finite(c, "blade_length_random"));
-  const float width = std::max(finite(c, "blade_width"), 0.f);
+  const float width = std::clamp(finite(c, "blade_width"), 0.f, 12.f);
   const float angle = finite(c, "angle");
   const float angle_random = clamp01(finite(c, "angle_random"));
   const float curvature = finite(c, "curvature");

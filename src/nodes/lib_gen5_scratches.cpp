@@ -45,17 +45,19 @@ ScratchSpec read_spec(const NodeContext& c, const char* amp_random_param) {
   p.segments = lib::grid_param(c, "max_segments_per_spline", 2, 256);
   p.rotation = finite(c, "spline_rotation");
   p.rotation_random = clamp01(finite(c, "spline_rotation_random"));
-  p.scale = std::max(finite(c, "spline_scale"), 0.f);
+  // Bounded far beyond the documented ranges so the binning stays finite.
+  p.scale = std::clamp(finite(c, "spline_scale"), 0.f, 4.f);
   p.scale_random = clamp01(finite(c, "spline_scale_random"));
-  p.distortion = std::max(finite(c, "spline_distortion"), 0.f);
+  p.distortion = std::clamp(finite(c, "spline_distortion"), 0.f, 4.f);
   p.distortion_random = clamp01(finite(c, "spline_distortion_random"));
-  p.frequency = std::max(finite(c, "spline_distortion_frequency"), 0.f);
+  p.frequency = std::clamp(finite(c, "spline_distortion_frequency"), 0.f, 8.f);
   const float width = finite(c, "spline_width");
   if (width < 0.f) c.fail("params.spline_width", "spline_width must not be negative");
   // Width 1 is 1/250 of the image, or one pixel of the output when set in pixels.
   p.width_uv = c.b("spline_width_in_pixel")
                    ? width / static_cast<float>(std::min(c.width, c.height))
                    : width * 0.004f;
+  p.width_uv = std::min(p.width_uv, 1.f);
   p.width_random = clamp01(finite(c, "spline_width_random"));
   p.position_random = clamp01(finite(c, "spline_position_random"));
   p.amp_random = clamp01(finite(c, amp_random_param));
@@ -172,10 +174,10 @@ void scratches_generator_normal(NodeContext& c) {
 // long and a tenth of Pattern_size_width percent wide, fading towards both ends.
 void scratches_2(NodeContext& c) {
   const int n = 1 << lib::grid_param(c, "Grid_Number", 0, 8);
-  const float pw = finite(c, "Pattern_size_width") / 100.f;
-  const float ph = finite(c, "Pattern_size_height") / 100.f;
+  const float pw = std::min(finite(c, "Pattern_size_width"), 1e4f) / 100.f;
+  const float ph = std::min(finite(c, "Pattern_size_height"), 1e4f) / 100.f;
   const float rot = finite(c, "Rotation"), rot_var = finite(c, "Rotation_Var");
-  const float disorder = std::abs(finite(c, "Disorder"));
+  const float disorder = std::min(std::abs(finite(c, "Disorder")), 1e3f);
   const float size_var = clamp01(finite(c, "Size_Var"));
   const float lum_var = clamp01(finite(c, "Lum_Var"));
   if (pw < 0.f) c.fail("params.Pattern_size_width", "Pattern_size_width must not be negative");

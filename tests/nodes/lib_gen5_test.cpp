@@ -344,5 +344,25 @@ TEST(LibGen5, BadParametersAreUserErrorsNamingTheField) {
   }
 }
 
+TEST(LibGen5, ExtremeValuesAreBoundedNotFatal) {
+  // Far outside the documented ranges the nodes still finish quickly with a valid image.
+  const std::vector<std::pair<const char*, Params>> runs = {
+      {"scratches_generator",
+       {{"spline_scale", F(1e30f)}, {"spline_width", F(1e30f)}, {"spline_distortion", F(1e30f)}}},
+      {"scratches_2", {{"Pattern_size_height", F(1e30f)}, {"Disorder", F(-1e30f)}}},
+      {"herb_1", {{"blade_length", F(1e30f)}, {"blade_width", F(1e30f)}, {"density", F(0.05f)}}}};
+  for (const auto& [type, params] : runs) {
+    GenRun r;
+    r.type = type;
+    r.params = params;
+    r.size_log2 = 5;
+    Diagnostics d;
+    Image img = r.run(&d);
+    for (const Diagnostic& e : d)  // warnings about the range are expected, errors are not
+      EXPECT_NE(e.severity, Severity::Error) << type << ": " << to_string(d);
+    EXPECT_TRUE(all_in_unit_range(img)) << type;
+  }
+}
+
 }  // namespace
 }  // namespace mm::test::libgen::props
