@@ -16,8 +16,7 @@
 #include "engine/engine.h"
 #include "eval/image_distance.h"
 #include "io/image_io.h"
-#include "models/embedded.h"
-#include "models/openai_client.h"
+#include "models/load_model.h"
 #include "render/pbr.h"
 #include "render/preview.h"
 #include "sbs/sbs_writer.h"
@@ -30,20 +29,15 @@ namespace {
 namespace fs = std::filesystem;
 
 std::unique_ptr<Model> make_model(const CliOptions& o) {
-  if (!o.server.empty()) {
-    if (o.model_name.empty()) throw UsageError("--server needs --model-name NAME");
-    if (!o.model.empty() && o.model != "embedded")
-      throw UsageError("--model PATH and --server are exclusive");
-    OpenAIClientOptions co;
-    co.base_url = o.server;
-    co.model_name = o.model_name;
-    co.flavour = parse_server_flavour(o.server_flavour, "--server-flavour");
-    co.api_key_env = o.api_key_env;
-    co.use_completions = o.completions;
-    return std::make_unique<OpenAIClient>(co);
-  }
-  if (!o.model_name.empty()) throw UsageError("--model-name needs --server URL");
-  return load_embedded_model(o.model == "embedded" ? std::string{} : o.model);
+  ModelOptions mo;
+  mo.model = o.model;
+  mo.server = o.server;
+  mo.model_name = o.model_name;
+  mo.server_flavour = o.server_flavour;
+  mo.api_key_env = o.api_key_env;
+  mo.completions = o.completions;
+  if (std::string why = model_options_conflict(mo); !why.empty()) throw UsageError(why);
+  return load_model(mo);
 }
 
 // The target as the conditioning expects it: a 512x512 RGBA image.

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "cli/cli.h"
-#include "models/embedded.h"
+#include "models/load_model.h"
 #include "models/openai_server.h"
 
 namespace mm {
@@ -13,7 +13,10 @@ namespace {
 
 int run_serve(const CliOptions& o) {
   if (!o.positional.empty()) throw UsageError("serve takes no positional arguments");
-  std::unique_ptr<Model> model = load_embedded_model(o.model);
+  // Serves an embedded model only: a served client of another server would be a proxy.
+  ModelOptions mo;
+  mo.model = o.model;
+  std::unique_ptr<Model> model = load_model(mo);
 
   // Block the stop signals in every thread (the server's threads inherit the mask) and wait
   // for them here: no work in a signal handler.
