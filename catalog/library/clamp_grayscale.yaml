@@ -6,8 +6,8 @@ label: "Clamp Grayscale"
 category: adjustment
 doc: "Clamps values between min and max."
 note: >-
-  Exact documented behaviour: min(max(x, min), max) per channel; apply_to_alpha has nothing to act
-  on in the grayscale variant but is part of its interface.
+  Exact documented behaviour: min(max(x, min), max) per channel; apply_to_alpha [not implemented]
+  has nothing to act on in the grayscale variant (no alpha) but is part of its interface.
 inputs:
   - {name: input, type: gray, primary: true, doc: "Image to clamp"}
 outputs:

@@ -10,7 +10,8 @@ note: >-
   angle (turns, y down, so 0.25 falls straight down), blurred by Blur HQ of size x 0.1 x image
   size, made solid by spread (divides by 1 - spread) and scaled by opacity; the shape is
   composited over it in the shadow colour. Output `mask` is the shadow's coverage.
-  The gray input is a mask painted in mask_color. Scales are [uncertain].
+  The gray input is a mask painted in mask_color; input_is_premult [not implemented] has no
+  colour to act on in this variant. Scales are [uncertain].
   Wraps at the borders.
 inputs:
   - {name: input, type: gray, primary: true, doc: "Mask; unconnected is empty"}

@@ -10,7 +10,8 @@ note: >-
   blurs the coverage with Blur HQ, precise mode uses the exact distance to the shape; spread
   makes it solid near the edge (divides by 1 - spread); opacity scales it. The shape is
   composited over the glow in glow_color (inner glow: the glow over the shape). Output `mask`
-  is the glow's coverage. The gray input is a mask painted in mask_color. The
+  is the glow's coverage. The gray input is a mask painted in mask_color;
+  input_is_premult [not implemented] has no colour to act on in this variant. The
   width scale and the soft/precise difference are [uncertain]. Wraps at the borders.
 inputs:
   - {name: input, type: gray, primary: true, doc: "Mask; unconnected is empty"}

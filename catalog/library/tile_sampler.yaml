@@ -22,7 +22,8 @@ note: >-
   colour map (input), the tile's random scale, row / (Y - 1), column / (X - 1) or number /
   (XY - 1). Blending: max (over the background) or add_sub (adds (2 lum - 1) x pattern to the
   background), both times global_opacity and clamped; both are order independent, so
-  reverse_rendering_order changes nothing here. Units of the map displacements (UV), the size
+  reverse_rendering_order [not implemented] changes nothing here (the colour variant's alpha
+  blend honours it); the bilinear_mipmap filtering samples like bilinear [not implemented]. Units of the map displacements (UV), the size
   mode named none, the random-quarter-turn meaning of pattern_rotation_random and the
   parametrisation formulas are [uncertain]; the FX-map shapes are lib_common's pattern profiles.
   Tiles are rasterised per tile with copies one period away, so the result tiles.

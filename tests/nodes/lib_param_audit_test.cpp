@@ -33,13 +33,13 @@ float texture(int x, int y, int c, int n, int salt) {
   return std::clamp(0.75f * waves + 0.25f * noise, 0.f, 1.f);
 }
 
-// Alpha varies too (in [0.5, 1]), or alpha blending would have nothing to do.
-Image input_for(const PortDef& port, int n, int salt) {
+// Alpha varies too (in [alpha_lo, 1]), or alpha blending would have nothing to do.
+Image input_for(const PortDef& port, int n, int salt, float alpha_lo = 0.5f) {
   if (port.type == PortType::Gray)
     return gray_image(n, n, [n, salt](int x, int y) { return texture(x, y, 0, n, salt); });
-  return color_image(n, n, [n, salt](int x, int y, int c) {
+  return color_image(n, n, [n, salt, alpha_lo](int x, int y, int c) {
     const float t = texture(x, y, c, n, salt);
-    return c == 3 ? 0.5f + 0.5f * t : t;
+    return c == 3 ? alpha_lo + (1.f - alpha_lo) * t : t;
   });
 }
 
@@ -104,6 +104,8 @@ struct Context {
   std::map<std::string, Value> context;
   const char* why;
   int tiling = -1;
+  float alpha_lo = 0.5f;              // lowest alpha of the colour inputs
+  std::set<std::string> unconnected;  // inputs left unconnected
 };
 
 Value vi(int v) {
@@ -128,7 +130,8 @@ const std::vector<Context>& contexts() {
                                         quad = {"quad_transform", "quad_transform_grayscale"},
                                         safe = {"safe_transform", "safe_transform_grayscale"},
                                         trapezoid = {"trapezoid_transform",
-                                                     "trapezoid_transform_grayscale"};
+                                                     "trapezoid_transform_grayscale"},
+                                        ts = {"tile_sampler", "tile_sampler_color"};
   static const std::vector<Context> c = {
       // Transforms: at the defaults most of them are the identity mapping.
       {mirror, "corner_type", {{"mirror_type", vi(2)}}, "picks the quadrant of the corner mode"},
@@ -181,6 +184,214 @@ const std::vector<Context>& contexts() {
        "rotation",
        {{"pattern_amount", vi(5)}},
        "the swept quarter and half turns move the default 12 copies by whole copies"},
+      // Warps.
+      {{"multi_directional_warp_color", "multi_directional_warp_grayscale"},
+       "warp_angle",
+       {{"directions", vi(1)}},
+       "four directions (eight senses) are symmetric under the swept eighth turns"},
+      {{"make_it_tile_patch", "make_it_tile_patch_grayscale"},
+       "Background_color",
+       {{"Pattern_size_width", vf(40.f)}, {"Pattern_size_height", vf(40.f)}},
+       "shows only between patches smaller than their cells"},
+      // Adjustments: at the defaults several of them are the identity.
+      {{"clamp"},
+       "apply_to_alpha",
+       {{"max", vf(0.7f)}},
+       "the test alpha lies in [0.5, 1]: clamping it to [0, 1] keeps it"},
+      {{"color_match"},
+       "src_color",
+       {{"source_color_mode", vi(1)}},
+       "read in the parameter source mode only"},
+      // Color Match: the default grey target has no chroma (the result's chroma is 0, so no hue
+      // shows) and about the luma of the test images' average (no luma change to scale).
+      {{"color_match"},
+       "custom_color_variation",
+       {{"variation_hue", vf(45.f)}, {"target_color", Value{Float3{0.8f, 0.3f, 0.2f}}}},
+       "the default variations (0 degrees, x1, x1) add nothing"},
+      {{"color_match"},
+       "variation_hue",
+       {{"custom_color_variation", vb(true)}, {"target_color", Value{Float3{0.8f, 0.3f, 0.2f}}}},
+       "read only with custom_color_variation; no hue shows on the grey target"},
+      {{"color_match"},
+       "variation_chroma",
+       {{"custom_color_variation", vb(true)}},
+       "read only with custom_color_variation"},
+      {{"color_match"},
+       "variation_luma",
+       {{"custom_color_variation", vb(true)}, {"target_color", Value{Float3{0.8f, 0.3f, 0.2f}}}},
+       "read only with custom_color_variation; scales a luma change the grey target lacks"},
+      {{"color_to_mask"},
+       "keying_type",
+       {{"mask_range", vf(0.3f)}, {"mask_softness", vf(0.2f)}},
+       "at range and softness 0 only the exact key colour is selected (no test pixel is)"},
+      {{"color_to_mask"},
+       "flatten_alpha",
+       {{"mask_range", vf(0.3f)}, {"mask_softness", vf(0.2f)}},
+       "multiplies an empty mask otherwise"},
+      {{"color_to_mask"},
+       "color",
+       {{"mask_range", vf(0.3f)}, {"mask_softness", vf(0.2f)}},
+       "at range and softness 0 no test pixel matches any swept colour exactly"},
+      {{"histogram_scan"},
+       "Contrast",
+       {{"Position", vf(0.5f)}},
+       "at Position 0 (and 1) the scan window has zero width whatever the contrast"},
+      {{"replace_color_range"},
+       "SourceRange",
+       {{"TargetColor", Value{Float3{1.f, 0.f, 0.f}}}},
+       "the default target equals the source: nothing moves"},
+      {{"replace_color_range"},
+       "threshold",
+       {{"TargetColor", Value{Float3{1.f, 0.f, 0.f}}}},
+       "the default target equals the source: nothing moves"},
+      {{"multi_switch", "multi_switch_grayscale"},
+       "input_number",
+       {{"input_selection", vi(5)}},
+       "limits the selection only when the selection is above the count"},
+      {{"quantize_grayscale_2"},
+       "slope_curve",
+       {{"slope", vf(0.5f)}},
+       "shapes the slope, which is 0 by default"},
+      // PBR Base Material: the specular/glossiness values, the grunge and the height-derived
+      // normal are read only in their workflow or with their switch.
+      {{"pbr_base_material"}, "diffuse_color", {{"pbr_workflow", vi(1)}}, "specular/glossiness"},
+      {{"pbr_base_material"}, "specular", {{"pbr_workflow", vi(1)}}, "specular/glossiness"},
+      {{"pbr_base_material"}, "glossiness", {{"pbr_workflow", vi(1)}}, "specular/glossiness"},
+      {{"pbr_base_material"},
+       "glossiness_grunge_amount",
+       {{"pbr_workflow", vi(1)}},
+       "specular/glossiness"},
+      {{"pbr_base_material"}, "user_diffuse", {{"pbr_workflow", vi(1)}}, "specular/glossiness"},
+      {{"pbr_base_material"}, "user_specular", {{"pbr_workflow", vi(1)}}, "specular/glossiness"},
+      {{"pbr_base_material"}, "user_glossiness", {{"pbr_workflow", vi(1)}}, "specular/glossiness"},
+      {{"pbr_base_material"},
+       "grunge_tiling",
+       {{"roughness_grunge_amount", vf(0.5f)}},
+       "no grunge at amount 0"},
+      {{"pbr_base_material"},
+       "grunge_custom_input",
+       {{"roughness_grunge_amount", vf(0.5f)}},
+       "no grunge at amount 0"},
+      {{"pbr_base_material"},
+       "normal_from_height_intensity",
+       {{"user_height", vb(true)}},
+       "the uniform height is flat"},
+      {{"pbr_base_material"},
+       "height_range",
+       {{"user_height", vb(true)}},
+       "scales the user height map only"},
+      // Normal maps: flat or unrotated at the defaults.
+      {{"height_normal_blend"},
+       "Normal_Format",
+       {{"Normal_Intensity", vf(4.f)}},
+       "intensity 0 returns the normal input unchanged"},
+      {{"normal_color"},
+       "Invert_Y",
+       {{"Slope_Angle", vf(0.1f)}, {"Direction", vf(0.2f)}},
+       "a normal tilted towards +x (or straight up) has no green to flip"},
+      {{"normal_color"},
+       "Direction",
+       {{"Slope_Angle", vf(0.1f)}},
+       "a straight-up normal has no direction"},
+      {{"normal_vector_rotation"},
+       "normal_format",
+       {{"rotation_angle", vf(0.2f)}},
+       "no rotation at angle 0"},
+      // Edge effects. The shape effects treat coverage >= 0.5 as the shape: with the colour
+      // input's alpha in [0.5, 1] everything is shape, so they run on an alpha in [0, 1].
+      {{"bevel"},
+       "non_uniform_blur",
+       {{"smoothing", vf(1.f)}},
+       "restricts the smoothing, 0 by default"},
+      {{"shape_glow_color"},
+       "pre_multiply_output",
+       {{"opacity", vf(0.3f)}},
+       "the default full-opacity glow makes the alpha 1 everywhere"},
+      {{"shape_glow_color"}, "spread", {}, "spreads the glow only where coverage is low", -1, 0.f},
+      {{"shape_stroke"}, "width", {}, "the stroke lies outside the shape", -1, 0.f},
+      {{"shape_stroke"}, "opacity", {}, "the stroke lies outside the shape", -1, 0.f},
+      {{"shape_stroke"}, "outline_color", {}, "the stroke lies outside the shape", -1, 0.f},
+      // Patterns.
+      {{"shape"},
+       "Pattern_Specific",
+       {{"Pattern", vi(8)}},
+       "the default square has no variation; brick's is its bevel width"},
+      {{"shape"},
+       "Angle",
+       {{"Pattern", vi(9)}},
+       "the swept quarter turns leave the default square unchanged; the gradation turns"},
+      {{"moisture_noise"},
+       "pattern_angle",
+       {{"pattern_size", vf2(2.f, 0.5f)}},
+       "turns only stretched discs"},
+      {{"moisture_noise"},
+       "pattern_angle_random",
+       {{"pattern_size", vf2(2.f, 0.5f)}},
+       "turns only stretched discs"},
+      // Tile Sampler: the defaults stamp squares (symmetric under quarter turns and flips) on
+      // a regular 16 x 16 grid, with every map at multiplier 0 and a background input connected.
+      {ts, "pattern_input_number", {{"pattern", vi(1)}}, "picks among the pattern inputs"},
+      {ts,
+       "pattern_input_distribution",
+       {{"pattern", vi(1)}, {"pattern_input_number", vi(3)}},
+       "distributes several pattern inputs"},
+      {ts, "pattern_input_filtering", {{"pattern", vi(1)}}, "samples the pattern inputs"},
+      {ts, "pattern_specific", {{"pattern", vi(9)}}, "squares have no variation; brick bevels"},
+      {ts,
+       "pattern_specific_random",
+       {{"pattern", vi(9)}},
+       "squares have no variation; brick bevels"},
+      {ts, "pattern_rotation", {{"pattern", vi(10)}}, "turns the (asymmetric) gradation"},
+      {ts, "pattern_rotation_random", {{"pattern", vi(10)}}, "turns the (asymmetric) gradation"},
+      {ts, "pattern_symmetry_random", {{"pattern", vi(10)}}, "flips the (asymmetric) gradation"},
+      {ts,
+       "pattern_symmetry_random_mode",
+       {{"pattern", vi(10)}, {"pattern_symmetry_random", vf(0.5f)}},
+       "chooses the flips of pattern_symmetry_random"},
+      {ts, "size_absolute", {{"size_mode", vi(3)}}, "read in the absolute size mode"},
+      {ts, "size_pixel", {{"size_mode", vi(4)}}, "read in the pixel size mode"},
+      {ts,
+       "scale_parametrization_affect",
+       {{"scale_map_multiplier", vf(1.f)}},
+       "the axes the scale map affects"},
+      {ts, "offset_type", {{"offset", vf(0.5f)}}, "the way rows or columns are offset"},
+      {ts,
+       "global_offset",
+       {{"x_amount", vi(5)}, {"y_amount", vi(5)}},
+       "the swept quarter and half offsets move a 16 x 16 grid by whole cells"},
+      {ts,
+       "displacement_angle",
+       {{"displacement_map_intensity", vf(0.5f)}},
+       "direction of the map displacement"},
+      {ts, "rotation", {{"pattern", vi(10)}}, "the swept quarter turns leave squares unchanged"},
+      {ts,
+       "mask_map_invert",
+       {{"mask_map_threshold", vf(0.5f)}},
+       "at threshold 0 the mask and its inverse both pass"},
+      {ts,
+       "mask_map_sampling_technique",
+       {{"mask_map_threshold", vf(0.5f)}},
+       "at threshold 0 every point passes"},
+      {ts, "mask_invert", {{"mask_random", vf(0.3f)}}, "inverts the random mask"},
+      {ts,
+       "color_parametrization_mode",
+       {{"color_parametrization_multiplier", vf(1.f)}},
+       "the parametrisation is blended in by its multiplier (0 by default)"},
+      {{"tile_sampler_color"},
+       "color_parametrization_affect",
+       {{"color_parametrization_multiplier", vf(1.f)}},
+       "the parametrisation is blended in by its multiplier (0 by default)"},
+      {ts,
+       "background_color",
+       {},
+       "the connected background input replaces it",
+       -1,
+       0.5f,
+       {"background_input"}},
+      {{"tile_sampler_color"},
+       "reverse_rendering_order",
+       {{"scale", vf(2.f)}, {"color_random", vf(0.5f)}},
+       "the order shows only where tiles of different colours overlap"},
   };
   return c;
 }
@@ -194,7 +405,18 @@ struct NotImplemented {
 };
 
 const std::vector<NotImplemented>& not_implemented() {
-  static const std::vector<NotImplemented> t = {};
+  static const std::vector<NotImplemented> t = {
+      {{"clamp_grayscale"},
+       "apply_to_alpha",
+       "a grayscale image has no alpha; Designer's interface has the switch all the same"},
+      {{"shape_glow_grayscale", "shape_drop_shadow_grayscale"},
+       "input_is_premult",
+       "the gray input is a mask: there is no colour to divide by the alpha"},
+      {{"tile_sampler"},
+       "reverse_rendering_order",
+       "both gray blends (add/sub, max) are commutative here, so the order cannot show; "
+       "Designer's FX-map may clamp between tiles"},
+  };
   return t;
 }
 
@@ -203,36 +425,7 @@ const std::vector<NotImplemented>& not_implemented() {
 // so). The table may only shrink: an entry that now changes the output fails until removed.
 const std::map<std::string, std::set<std::string>>& untriaged() {
   static const std::map<std::string, std::set<std::string>> t = {
-      {"bevel", {"non_uniform_blur"}},
-      {"clamp", {"apply_to_alpha"}},
-      {"clamp_grayscale", {"apply_to_alpha"}},
-      {"color_match",
-       {"src_color", "custom_color_variation", "variation_hue", "variation_chroma",
-        "variation_luma"}},
-      {"color_to_mask", {"keying_type", "flatten_alpha", "color"}},
       {"hbao", {"use_world_units", "surface_size", "height_depth_cm", "gpu_optim"}},
-      {"height_normal_blend", {"Normal_Format"}},
-      {"histogram_scan", {"Contrast"}},
-      {"make_it_tile_patch", {"Background_color"}},
-      {"make_it_tile_patch_grayscale", {"Background_color"}},
-      {"moisture_noise", {"pattern_angle", "pattern_angle_random"}},
-      {"multi_directional_warp_color", {"warp_angle"}},
-      {"multi_directional_warp_grayscale", {"warp_angle"}},
-      {"multi_switch", {"input_number"}},
-      {"multi_switch_grayscale", {"input_number"}},
-      {"normal_color", {"Invert_Y", "Direction"}},
-      {"normal_vector_rotation", {"normal_format"}},
-      {"pbr_base_material",
-       {"diffuse_color", "specular", "glossiness", "glossiness_grunge_amount", "grunge_tiling",
-        "grunge_custom_input", "normal_from_height_intensity", "height_range", "user_diffuse",
-        "user_specular", "user_glossiness"}},
-      {"quantize_grayscale_2", {"slope_curve"}},
-      {"replace_color_range", {"SourceRange", "threshold"}},
-      {"shape", {"Pattern_Specific", "Angle"}},
-      {"shape_drop_shadow_grayscale", {"input_is_premult"}},
-      {"shape_glow_color", {"pre_multiply_output", "spread"}},
-      {"shape_glow_grayscale", {"input_is_premult"}},
-      {"shape_stroke", {"width", "opacity", "outline_color"}},
       {"splatter", {"Pan_X", "Pan_Y", "Disorder_Angle", "Disorder_Random"}},
       {"splatter_color", {"Pan_X", "Pan_Y", "Disorder_Angle", "Disorder_Random"}},
       {"tile_generator",
@@ -254,53 +447,6 @@ const std::map<std::string, std::set<std::string>>& untriaged() {
         "rotation",
         "luminance_by_scale",
         "invert_mask",
-        "background_color",
-        "reverse_rendering_order"}},
-      {"tile_sampler",
-       {"pattern_input_number",
-        "pattern_input_distribution",
-        "pattern_input_filtering",
-        "pattern_specific",
-        "pattern_specific_random",
-        "pattern_rotation",
-        "pattern_rotation_random",
-        "pattern_symmetry_random",
-        "pattern_symmetry_random_mode",
-        "size_absolute",
-        "size_pixel",
-        "scale_parametrization_affect",
-        "offset_type",
-        "global_offset",
-        "displacement_angle",
-        "rotation",
-        "mask_map_invert",
-        "mask_map_sampling_technique",
-        "mask_invert",
-        "color_parametrization_mode",
-        "background_color",
-        "reverse_rendering_order"}},
-      {"tile_sampler_color",
-       {"pattern_input_number",
-        "pattern_input_distribution",
-        "pattern_input_filtering",
-        "pattern_specific",
-        "pattern_specific_random",
-        "pattern_rotation",
-        "pattern_rotation_random",
-        "pattern_symmetry_random",
-        "pattern_symmetry_random_mode",
-        "size_absolute",
-        "size_pixel",
-        "scale_parametrization_affect",
-        "offset_type",
-        "global_offset",
-        "displacement_angle",
-        "rotation",
-        "mask_map_invert",
-        "mask_map_sampling_technique",
-        "mask_invert",
-        "color_parametrization_mode",
-        "color_parametrization_affect",
         "background_color",
         "reverse_rendering_order"}},
   };
@@ -340,12 +486,12 @@ Audit audit(const NodeDef& def) {
   base.size_from_inputs = false;
   int salt = 0;
   for (const PortDef& in : def.inputs) base.inputs[in.name] = input_for(in, kSize, salt++);
-  const int index = base.graph().index_of(base.node_id);
 
   auto run = [&](const OneNodeGraph& g, std::vector<ImagePtr>& outputs) {
     EvalResult r = g.evaluate();
     if (!r.ok()) return to_string(r.diagnostics);
-    outputs = r.nodes[size_t(index)].outputs;
+    // The node's index depends on how many inputs are connected (contexts may leave some out).
+    outputs = r.nodes[size_t(g.graph().index_of(g.node_id))].outputs;
     return std::string();
   };
 
@@ -363,6 +509,12 @@ Audit audit(const NodeDef& def) {
       if (p.name == c.param && std::ranges::find(c.nodes, def.name) != c.nodes.end()) {
         for (const auto& [k, v] : c.context) ctx.params[k] = v;
         if (c.tiling >= 0) ctx.tiling = c.tiling;
+        if (c.alpha_lo != 0.5f) {
+          int k = 0;
+          for (const PortDef& in : def.inputs)
+            ctx.inputs[in.name] = input_for(in, kSize, k++, c.alpha_lo);
+        }
+        for (const std::string& in : c.unconnected) ctx.inputs.erase(in);
         if (std::string e = run(ctx, ref); !e.empty()) {
           a.error = p.name + " context: " + e;
           return a;
