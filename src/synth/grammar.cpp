@@ -1,6 +1,7 @@
 #include "synth/grammar.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -72,40 +73,38 @@ std::string regex_literal(const std::string& s) {
   return out;
 }
 
-enum class Syntax { Gbnf, Lark };
+// How one output syntax prints the atoms and groups of an expression; print_expr does the rest
+// (sequences, alternatives, quantifiers) the same way for GBNF, Lark and the regex.
+struct SyntaxTable {
+  std::function<std::string(const GrammarExpr&)> atom;  // Literal, CharClass, Ref
+  std::function<bool(const GrammarExpr&)> needs_group;  // parentheses before a quantifier
+  const char* seq_sep;
+  const char* alt_sep;
+};
 
-std::string emit_bnf(const GrammarExpr& e, Syntax syn) {
+std::string print_expr(const GrammarExpr& e, const SyntaxTable& t) {
   auto group = [&](const GrammarExpr& x) {
-    const std::string s = emit_bnf(x, syn);
-    return x.kind == K::Seq || x.kind == K::Alt ? "(" + s + ")" : s;
+    const std::string s = print_expr(x, t);
+    return t.needs_group(x) ? "(" + s + ")" : s;
   };
   switch (e.kind) {
     case K::Literal:
-      return quoted_literal(e.text);
-    case K::CharClass: {
-      if (syn == Syntax::Gbnf) return "[" + e.text + "]";
-      std::string body;
-      for (char c : e.text) {
-        if (c == '/') body += '\\';
-        body += c;
-      }
-      return "/[" + body + "]/";
-    }
+    case K::CharClass:
     case K::Ref:
-      return syn == Syntax::Lark && e.text == "root" ? "start" : e.text;
+      return t.atom(e);
     case K::Seq: {
       std::string s;
       for (const auto& x : e.items) {
-        if (!s.empty()) s += ' ';
-        s += x.kind == K::Alt ? "(" + emit_bnf(x, syn) + ")" : emit_bnf(x, syn);
+        if (!s.empty()) s += t.seq_sep;
+        s += x.kind == K::Alt ? "(" + print_expr(x, t) + ")" : print_expr(x, t);
       }
       return s;
     }
     case K::Alt: {
       std::string s;
       for (const auto& x : e.items) {
-        if (!s.empty()) s += " | ";
-        s += emit_bnf(x, syn);
+        if (!s.empty()) s += t.alt_sep;
+        s += print_expr(x, t);
       }
       return s;
     }
@@ -119,9 +118,46 @@ std::string emit_bnf(const GrammarExpr& e, Syntax syn) {
   return {};
 }
 
+enum class Syntax { Gbnf, Lark };
+
+SyntaxTable bnf_syntax(Syntax syn) {
+  SyntaxTable t;
+  t.atom = [syn](const GrammarExpr& e) -> std::string {
+    if (e.kind == K::Literal) return quoted_literal(e.text);
+    if (e.kind == K::Ref) return syn == Syntax::Lark && e.text == "root" ? "start" : e.text;
+    if (syn == Syntax::Gbnf) return "[" + e.text + "]";
+    std::string body;
+    for (char c : e.text) {
+      if (c == '/') body += '\\';
+      body += c;
+    }
+    return "/[" + body + "]/";
+  };
+  t.needs_group = [](const GrammarExpr& x) { return x.kind == K::Seq || x.kind == K::Alt; };
+  t.seq_sep = " ";
+  t.alt_sep = " | ";
+  return t;
+}
+
+std::string emit_bnf(const GrammarExpr& e, Syntax syn) {
+  return print_expr(e, bnf_syntax(syn));
+}
+
 class RegexEmitter {
  public:
-  explicit RegexEmitter(const Grammar& g) : g_(g) {}
+  explicit RegexEmitter(const Grammar& g) : g_(g) {
+    syntax_.atom = [this](const GrammarExpr& e) -> std::string {
+      if (e.kind == K::Literal) return regex_literal(e.text);
+      if (e.kind == K::CharClass) return "[" + e.text + "]";
+      return rule(e.text);
+    };
+    syntax_.needs_group = [](const GrammarExpr& x) {
+      return !(x.kind == K::CharClass || x.kind == K::Ref ||
+               (x.kind == K::Literal && x.text.size() == 1));
+    };
+    syntax_.seq_sep = "";
+    syntax_.alt_sep = "|";
+  }
   std::string rule(const std::string& name) {
     auto it = memo_.find(name);
     if (it != memo_.end()) return it->second;
@@ -129,7 +165,7 @@ class RegexEmitter {
     if (!e) throw InternalError("grammar: reference to undefined rule '" + name + "'");
     if (!active_.insert(name).second)
       throw InternalError("grammar: rule '" + name + "' is recursive (no regular expression)");
-    std::string s = emit(*e);
+    std::string s = print_expr(*e, syntax_);
     // Parenthesized unless atomic, so that a quantifier after a reference applies to all of it.
     if (!(e->kind == K::CharClass || (e->kind == K::Literal && e->text.size() == 1)))
       s = "(" + s + ")";
@@ -138,43 +174,8 @@ class RegexEmitter {
   }
 
  private:
-  std::string emit(const GrammarExpr& e) {
-    auto group = [&](const GrammarExpr& x) {
-      if (x.kind == K::CharClass || x.kind == K::Ref ||
-          (x.kind == K::Literal && x.text.size() == 1))
-        return emit(x);
-      return "(" + emit(x) + ")";
-    };
-    switch (e.kind) {
-      case K::Literal:
-        return regex_literal(e.text);
-      case K::CharClass:
-        return "[" + e.text + "]";
-      case K::Ref:
-        return rule(e.text);
-      case K::Seq: {
-        std::string s;
-        for (const auto& x : e.items) s += x.kind == K::Alt ? "(" + emit(x) + ")" : emit(x);
-        return s;
-      }
-      case K::Alt: {
-        std::string s;
-        for (const auto& x : e.items) {
-          if (!s.empty()) s += '|';
-          s += emit(x);
-        }
-        return s;
-      }
-      case K::Opt:
-        return group(e.items[0]) + "?";
-      case K::Star:
-        return group(e.items[0]) + "*";
-      case K::Plus:
-        return group(e.items[0]) + "+";
-    }
-    return {};
-  }
   const Grammar& g_;
+  SyntaxTable syntax_;
   std::map<std::string, std::string> memo_;
   std::set<std::string> active_;
 };
