@@ -269,6 +269,9 @@ TEST(SbsCorpus, NothingIsLostAndRoundTripIsIdentity) {
         const NodeDef* def = node_def(g.nodes[k], Catalog::builtin());
         for (const auto& name : src[i].node_params[k])
           if (!g.nodes[k].params.count(name)) {
+            // A former name (catalog alias) is kept under its current name.
+            const ParamDef* pd = def ? def->find_param_or_alias(name) : nullptr;
+            if (pd && pd->name != name && g.nodes[k].params.count(pd->name)) continue;
             EXPECT_TRUE(def && def->find_param(name)) << g.nodes[k].id << ": " << name << " lost";
             ++implied;
           }
