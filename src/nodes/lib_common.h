@@ -12,6 +12,7 @@
 
 #include "core/hash.h"
 #include "core/image.h"
+#include "core/sampling.h"
 #include "core/thread_pool.h"
 #include "engine/node_context.h"
 
@@ -284,6 +285,44 @@ inline void generate(NodeContext& c, Fn&& fn) {
     d[4 * i] = d[4 * i + 1] = d[4 * i + 2] = s[i];
     d[4 * i + 3] = 1.f;
   }
+}
+
+// Samples a pattern input at stamp coordinates (qx, qy) in [-1, 1]² (the stamp's square maps onto
+// the whole input), nearest or bilinear, into out[4]: RGBA, or a gray input's value as RGB with
+// alpha 1.
+inline void sample_stamp(const Image& img, bool nearest, float qx, float qy, float* out) {
+  const float su = 0.5f * (qx + 1.f), sv = 0.5f * (qy + 1.f);
+  out[0] = 0.f;  // the samplers write img.channels() values, which the compiler cannot bound
+  if (nearest)
+    std::copy_n(sample_nearest(img, su, sv), img.channels(), out);
+  else
+    sample_bilinear(img, su, sv, out);
+  if (img.channels() == 1) {
+    out[1] = out[2] = out[0];
+    out[3] = 1.f;
+  }
+}
+
+// Writes output 0 from fn(u, v, rgba) evaluated at every pixel centre, parallel over rows; a
+// gray output takes the luminance of the RGB (Rec. 601 weights).
+template <class Fn>
+inline void generate_rgba(NodeContext& c, Fn&& fn) {
+  Image& out = c.new_output_uninit(0);
+  const int w = out.width(), h = out.height(), nch = out.channels();
+  parallel_rows(c.pool, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float* row = out.row(y);
+      const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(h);
+      for (int x = 0; x < w; ++x) {
+        float res[4];
+        fn((static_cast<float>(x) + 0.5f) / static_cast<float>(w), v, res);
+        if (nch == 1)
+          row[x] = 0.299f * res[0] + 0.587f * res[1] + 0.114f * res[2];
+        else
+          std::copy_n(res, 4, row + 4 * x);
+      }
+    }
+  });
 }
 
 // Checks an integer grid parameter: below `lo` is a user error naming the field.

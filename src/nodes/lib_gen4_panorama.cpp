@@ -25,28 +25,10 @@ constexpr float kPi = std::numbers::pi_v<float>;
 // Writes mix(a, b, t(u, v)) into output 0 (RGB, alpha 1; luminance if gray was asked for).
 template <class Fn>
 void fill_mix(NodeContext& c, const Float3& a, const Float3& b, Fn&& t_of) {
-  Image& out = c.new_output_uninit(0);
-  const int w = out.width(), h = out.height(), nch = out.channels();
-  parallel_rows(c.pool, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      float* row = out.row(y);
-      const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(h);
-      for (int x = 0; x < w; ++x) {
-        const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(w);
-        const float t = lib::clamp01(t_of(u, v));
-        float col[3];
-        for (int k = 0; k < 3; ++k) col[k] = lib::clamp01(a[k] + (b[k] - a[k]) * t);
-        if (nch == 1) {
-          row[x] = 0.299f * col[0] + 0.587f * col[1] + 0.114f * col[2];
-        } else {
-          float* d = row + 4 * x;
-          d[0] = col[0];
-          d[1] = col[1];
-          d[2] = col[2];
-          d[3] = 1.f;
-        }
-      }
-    }
+  lib::generate_rgba(c, [&](float u, float v, float* res) {
+    const float t = lib::clamp01(t_of(u, v));
+    for (int k = 0; k < 3; ++k) res[k] = lib::clamp01(a[k] + (b[k] - a[k]) * t);
+    res[3] = 1.f;
   });
 }
 

@@ -289,14 +289,9 @@ void splatter_circular(NodeContext& c) {
       if (g.pattern == lib::kImage) {
         const Image* img = inputs[s.input];
         if (!img) return;
-        const float su = 0.5f * (qx + 1.f), sv = 0.5f * (qy + 1.f);
-        if (g.nearest) {
-          prof = sample_nearest(*img, su, sv)[0];
-        } else {
-          float smp[4];
-          sample_bilinear(*img, su, sv, smp);
-          prof = smp[0];
-        }
+        float smp[4];
+        lib::sample_stamp(*img, g.nearest, qx, qy, smp);
+        prof = smp[0];
       } else {
         prof = lib::pattern_profile(g.pattern, qx, qy, g.var, px_uv / std::max(s.hx, s.hy));
       }
@@ -320,51 +315,33 @@ void splatter_circular_color(NodeContext& c) {
   for (int k = 0; k < 6; ++k) inputs[k] = c.input("pattern_input_" + std::to_string(k + 1));
   const Image* background = c.input("background");
   const float px_uv = lib::pixel_uv(c);
-  Image& out = c.new_output_uninit(0);
-  const int w = out.width(), h = out.height(), nch = out.channels();
-  parallel_rows(c.pool, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      float* row = out.row(y);
-      const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(h);
-      for (int x = 0; x < w; ++x) {
-        const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(w);
-        float bg[4] = {bg_color[0], bg_color[1], bg_color[2], bg_color[3]};
-        if (background) std::copy_n(sample_nearest(*background, u, v), 4, bg);
-        float acc[4] = {0.f, 0.f, 0.f, 0.f};
-        g.visit(u, v, [&](const Stamp& s, float qx, float qy) {
-          float smp[4];
-          if (g.pattern == lib::kImage) {
-            const Image* img = inputs[s.input];
-            if (!img) return;
-            const float su = 0.5f * (qx + 1.f), sv = 0.5f * (qy + 1.f);
-            if (g.nearest)
-              std::copy_n(sample_nearest(*img, su, sv), 4, smp);
-            else
-              sample_bilinear(*img, su, sv, smp);
-          } else {
-            smp[0] = smp[1] = smp[2] = smp[3] =
-                lib::pattern_profile(g.pattern, qx, qy, g.var, px_uv / std::max(s.hx, s.hy));
-          }
-          for (int k = 0; k < 4; ++k) {
-            // RGB: colour x luminance factors, each channel pulled toward its own random
-            // value by luminance_random; alpha: the colour's alpha.
-            float l = color[k];
-            if (k < 3) {
-              l *= s.lum;
-              l += (s.col[k] - l) * g.lum_random;
-            }
-            acc[k] = blend(g.blend, acc[k], smp[k] * g.opacity, l);
-          }
-        });
-        float res[4];
-        for (int k = 0; k < 4; ++k)
-          res[k] = clamp01(g.blend == kMax ? std::max(bg[k], acc[k]) : bg[k] + acc[k]);
-        if (nch == 1)
-          row[x] = 0.299f * res[0] + 0.587f * res[1] + 0.114f * res[2];
-        else
-          std::copy_n(res, 4, row + 4 * x);
+  lib::generate_rgba(c, [&](float u, float v, float* res) {
+    float bg[4] = {bg_color[0], bg_color[1], bg_color[2], bg_color[3]};
+    if (background) std::copy_n(sample_nearest(*background, u, v), 4, bg);
+    float acc[4] = {0.f, 0.f, 0.f, 0.f};
+    g.visit(u, v, [&](const Stamp& s, float qx, float qy) {
+      float smp[4];
+      if (g.pattern == lib::kImage) {
+        const Image* img = inputs[s.input];
+        if (!img) return;
+        lib::sample_stamp(*img, g.nearest, qx, qy, smp);
+      } else {
+        smp[0] = smp[1] = smp[2] = smp[3] =
+            lib::pattern_profile(g.pattern, qx, qy, g.var, px_uv / std::max(s.hx, s.hy));
       }
-    }
+      for (int k = 0; k < 4; ++k) {
+        // RGB: colour x luminance factors, each channel pulled toward its own random
+        // value by luminance_random; alpha: the colour's alpha.
+        float l = color[k];
+        if (k < 3) {
+          l *= s.lum;
+          l += (s.col[k] - l) * g.lum_random;
+        }
+        acc[k] = blend(g.blend, acc[k], smp[k] * g.opacity, l);
+      }
+    });
+    for (int k = 0; k < 4; ++k)
+      res[k] = clamp01(g.blend == kMax ? std::max(bg[k], acc[k]) : bg[k] + acc[k]);
   });
 }
 

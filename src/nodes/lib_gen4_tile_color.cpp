@@ -54,47 +54,28 @@ void tile_generator_color(NodeContext& c) {
     }
   };
 
-  Image& out = c.new_output_uninit(0);
-  const int w = out.width(), h = out.height(), nch = out.channels();
-  parallel_rows(c.pool, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      float* row = out.row(y);
-      const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(h);
-      for (int x = 0; x < w; ++x) {
-        const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(w);
-        float bg[4] = {bg_color[0], bg_color[1], bg_color[2], bg_color[3]};
-        if (background) std::copy_n(sample_nearest(*background, u, v), 4, bg);
-        float acc[4] = {0.f, 0.f, 0.f, 0.f};
-        layout.visit(u, v, [&](const Tile& t, float qx, float qy) {
-          float smp[4];
-          if (p.pattern == lib::kImage) {
-            const Image* img = inputs[t.input];
-            if (!img) return;
-            const float su = 0.5f * (qx + 1.f), sv = 0.5f * (qy + 1.f);
-            if (p.nearest)
-              std::copy_n(sample_nearest(*img, su, sv), 4, smp);
-            else
-              sample_bilinear(*img, su, sv, smp);
-          } else {
-            smp[0] = smp[1] = smp[2] = smp[3] = layout.shape(t, qx, qy, px_uv);
-          }
-          float col[4];
-          tile_color(t, col);
-          for (int k = 0; k < 4; ++k) {
-            const float s = smp[k] * col[k] * p.opacity;
-            acc[k] = p.blend == kMax ? std::max(acc[k], s) : acc[k] + s;
-          }
-        });
-        float res[4];
-        for (int k = 0; k < 4; ++k)
-          res[k] = lib::clamp01(p.blend == kMax ? std::max(bg[k], acc[k]) : bg[k] + acc[k]);
-        if (nch == 1) {
-          row[x] = 0.299f * res[0] + 0.587f * res[1] + 0.114f * res[2];
-        } else {
-          std::copy_n(res, 4, row + 4 * x);
-        }
+  lib::generate_rgba(c, [&](float u, float v, float* res) {
+    float bg[4] = {bg_color[0], bg_color[1], bg_color[2], bg_color[3]};
+    if (background) std::copy_n(sample_nearest(*background, u, v), 4, bg);
+    float acc[4] = {0.f, 0.f, 0.f, 0.f};
+    layout.visit(u, v, [&](const Tile& t, float qx, float qy) {
+      float smp[4];
+      if (p.pattern == lib::kImage) {
+        const Image* img = inputs[t.input];
+        if (!img) return;
+        lib::sample_stamp(*img, p.nearest, qx, qy, smp);
+      } else {
+        smp[0] = smp[1] = smp[2] = smp[3] = layout.shape(t, qx, qy, px_uv);
       }
-    }
+      float col[4];
+      tile_color(t, col);
+      for (int k = 0; k < 4; ++k) {
+        const float s = smp[k] * col[k] * p.opacity;
+        acc[k] = p.blend == kMax ? std::max(acc[k], s) : acc[k] + s;
+      }
+    });
+    for (int k = 0; k < 4; ++k)
+      res[k] = lib::clamp01(p.blend == kMax ? std::max(bg[k], acc[k]) : bg[k] + acc[k]);
   });
 }
 

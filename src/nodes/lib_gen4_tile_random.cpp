@@ -248,14 +248,6 @@ Hit locate(const TileRandom& p, float u, float v, float px_uv) {
   return hit;
 }
 
-void sample_pattern(const Image& img, const Hit& hit, bool nearest, float* out) {
-  const float su = 0.5f * (hit.qx + 1.f), sv = 0.5f * (hit.qy + 1.f);
-  if (nearest)
-    std::copy_n(sample_nearest(img, su, sv), img.channels() == 1 ? 1 : 4, out);
-  else
-    sample_bilinear(img, su, sv, out);
-}
-
 void tile_random(NodeContext& c) {
   const TileRandom p = read(c, "tile_random");
   const float color = c.f("pattern_color"), color_random = clamp01(c.f("pattern_color_random"));
@@ -275,7 +267,7 @@ void tile_random(NodeContext& c) {
     if (p.pattern == lib::kImage) {
       if (!pattern_input) return clamp01(bg);
       float smp[4];
-      sample_pattern(*pattern_input, hit, p.nearest, smp);
+      lib::sample_stamp(*pattern_input, p.nearest, hit.qx, hit.qy, smp);
       prof = smp[0];
     }
     float lum = color * hit.factor;
@@ -297,43 +289,30 @@ void tile_random_color(NodeContext& c) {
   const Image* pattern_input = c.input("pattern_input");
   const Image* background = c.input("background_input");
   const float px_uv = lib::pixel_uv(c);
-  Image& out = c.new_output_uninit(0);
-  const int w = out.width(), h = out.height(), nch = out.channels();
-  parallel_rows(c.pool, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      float* row = out.row(y);
-      const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(h);
-      for (int x = 0; x < w; ++x) {
-        const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(w);
-        float res[4] = {bg_color[0], bg_color[1], bg_color[2], bg_color[3]};
-        if (background) std::copy_n(sample_nearest(*background, u, v), 4, res);
-        const Hit hit = locate(p, u, v, px_uv);
-        float smp[4] = {hit.prof, hit.prof, hit.prof, hit.prof};
-        bool draw = hit.inside;
-        if (draw && p.pattern == lib::kImage) {
-          if (pattern_input)
-            sample_pattern(*pattern_input, hit, p.nearest, smp);
-          else
-            draw = false;
-        }
-        if (draw)
-          for (int k = 0; k < 4; ++k) {
-            // RGB: colour x parametrisation, each channel pulled toward its own random value.
-            float l = color[k];
-            if (k < 3) {
-              l *= hit.factor;
-              l += (hit.r[k + 1] - l) * color_random;
-            }
-            const float s = smp[k] * l;
-            res[k] = blend == 1 ? std::max(res[k], s) : res[k] + s;
-          }
-        for (float& r : res) r = clamp01(r);
-        if (nch == 1)
-          row[x] = 0.299f * res[0] + 0.587f * res[1] + 0.114f * res[2];
-        else
-          std::copy_n(res, 4, row + 4 * x);
-      }
+  lib::generate_rgba(c, [&](float u, float v, float* res) {
+    std::copy_n(&bg_color[0], 4, res);
+    if (background) std::copy_n(sample_nearest(*background, u, v), 4, res);
+    const Hit hit = locate(p, u, v, px_uv);
+    float smp[4] = {hit.prof, hit.prof, hit.prof, hit.prof};
+    bool draw = hit.inside;
+    if (draw && p.pattern == lib::kImage) {
+      if (pattern_input)
+        lib::sample_stamp(*pattern_input, p.nearest, hit.qx, hit.qy, smp);
+      else
+        draw = false;
     }
+    if (draw)
+      for (int k = 0; k < 4; ++k) {
+        // RGB: colour x parametrisation, each channel pulled toward its own random value.
+        float l = color[k];
+        if (k < 3) {
+          l *= hit.factor;
+          l += (hit.r[k + 1] - l) * color_random;
+        }
+        const float s = smp[k] * l;
+        res[k] = blend == 1 ? std::max(res[k], s) : res[k] + s;
+      }
+    for (int k = 0; k < 4; ++k) res[k] = clamp01(res[k]);
   });
 }
 

@@ -42,14 +42,9 @@ void tile_generator(NodeContext& c) {
       if (p.pattern == lib::kImage) {
         const Image* img = inputs[t.input];
         if (!img) return;
-        const float su = 0.5f * (qx + 1.f), sv = 0.5f * (qy + 1.f);
-        if (p.nearest) {
-          prof = sample_nearest(*img, su, sv)[0];
-        } else {
-          float smp[4];
-          sample_bilinear(*img, su, sv, smp);
-          prof = smp[0];
-        }
+        float smp[4];
+        lib::sample_stamp(*img, p.nearest, qx, qy, smp);
+        prof = smp[0];
       } else {
         prof = layout.shape(t, qx, qy, px_uv);
       }
