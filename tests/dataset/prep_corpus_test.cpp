@@ -51,9 +51,10 @@ TEST(PrepCorpus, KeptGraphsReadBackAndValidate) {
     EXPECT_FALSE(has_errors(d)) << to_string(d);
     for (const Node& n : g.nodes) {
       EXPECT_NE(n.type, "bitmap");
-      if (n.custom_def && n.custom_def->kind == NodeKind::Library)
+      if (n.custom_def && n.custom_def->kind == NodeKind::Library) {
         EXPECT_NE(n.custom_def->sbs_package.find("://"), std::string::npos)
             << "local instance left: " << n.id;
+      }
     }
   }
 
