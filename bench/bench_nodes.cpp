@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -26,10 +27,32 @@ std::shared_ptr<Image> random_image(int size, int channels, uint64_t seed) {
   return img;
 }
 
+// The same tiling picture at any size: a few periodic waves in UV (integer frequencies), so that
+// a node's work at 512² and at 2048² is the same picture at two samplings. (White noise is a
+// different picture at each size: its slopes in UV grow with the size, and so do the steps of a
+// slope blur driven by it.)
+std::shared_ptr<Image> smooth_image(int size, int channels, uint64_t seed) {
+  auto img = std::make_shared<Image>(size, size, channels);
+  constexpr float kTau = 6.2831853f;
+  for (int y = 0; y < size; ++y) {
+    float* row = img->row(y);
+    const float v = (y + 0.5f) / size;
+    for (int x = 0; x < size; ++x) {
+      const float u = (x + 0.5f) / size;
+      for (int c = 0; c < channels; ++c) {
+        const float a = 1 + float((seed + c) % 3), b = 2 + float((seed + 2 * c) % 4);
+        row[x * channels + c] = 0.5f + 0.3f * std::sin(kTau * (a * u + b * v) + float(seed)) +
+                                0.15f * std::sin(kTau * (5 * u - 3 * v) + float(c));
+      }
+    }
+  }
+  return img;
+}
+
 // Runs one node implementation directly (no engine overhead) with default parameters, except
-// those given in `overrides`.
+// those given in `overrides`; inputs are white noise, or `smooth_image` with `smooth_inputs`.
 void run_node(benchmark::State& state, const std::string& name,
-              const std::map<std::string, Value>& overrides = {}) {
+              const std::map<std::string, Value>& overrides = {}, bool smooth_inputs = false) {
   const Catalog& cat = Catalog::builtin();
   const NodeDef* def = cat.find(name);
   NodeFn fn = find_node_impl(name);
@@ -52,7 +75,8 @@ void run_node(benchmark::State& state, const std::string& name,
     PortType t = def->inputs[k].type == PortType::Variant
                      ? (color ? PortType::Color : PortType::Gray)
                      : def->inputs[k].type;
-    held.push_back(random_image(size, t == PortType::Gray ? 1 : 4, 17 + k));
+    const int ch = t == PortType::Gray ? 1 : 4;
+    held.push_back(smooth_inputs ? smooth_image(size, ch, 17 + k) : random_image(size, ch, 17 + k));
     inputs.push_back(held.back().get());
   }
   std::vector<int> channels;
@@ -141,7 +165,7 @@ void register_node_benchmarks() {
     if (!Catalog::builtin().find(name) || !find_node_impl(name)) continue;
     std::string n = name;
     benchmark::RegisterBenchmark(("BM_lib/" + n).c_str(),
-                                 [n](benchmark::State& s) { run_node(s, n); })
+                                 [n](benchmark::State& s) { run_node(s, n, {}, true); })
         ->Arg(512)
         ->Arg(2048)
         ->Unit(benchmark::kMillisecond)

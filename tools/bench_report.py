@@ -132,14 +132,16 @@ def main(path):
     if lib:
         w("## Heavy library nodes, 512² against 2048²")
         w("")
-        w("Each node at its default parameters on random inputs. 2048² has 16x the pixels of 512²; "
+        w("Each node at its default parameters on the same smooth, tiling input picture at both sizes "
+          "(a few periodic waves in UV: white noise would be a different picture at each size, with "
+          "slopes in UV that grow with the size). 2048² has 16x the pixels of 512²; "
           "`growth` = time at 2048² / time at 512² (expected at most ~20x: cost linear in the pixels).")
         w("")
-        w("Two nodes cannot be exactly linear on these inputs: HBAO samples one mip level more per "
-          "doubling of the size (levels 0 .. log2(N) - 2, 8 at 512², 10 at 2048²: 16 x 10 / 8 = 20x), "
-          "and Slope Blur's step is Intensity / Samples x N² x the Effect's slope, so on a random "
-          "Effect every tap lands somewhere else in the image and the steps are bound by memory "
-          "latency once the image leaves the cache (a smooth Effect keeps the taps coherent).")
+        w("HBAO cannot be exactly linear: it samples one mip level more per doubling of the size "
+          "(levels 0 .. log2(N) - 2, 8 at 512², 10 at 2048²: 16 x 10 / 8 = 20x). Slope Blur's step "
+          "is Intensity / Samples x N² x the Effect's per-pixel slope: on white noise every tap "
+          "lands somewhere else in the image and the steps are bound by memory latency; on this "
+          "smooth Effect the taps stay coherent.")
         w("")
         w("| node | 512² ms | 2048² ms | growth | per-pixel cost 2048² / 512² |")
         w("|---|---|---|---|---|")
