@@ -405,6 +405,24 @@ TEST(LibSplatterColor, ColoredStampsOverTheBackground) {
   EXPECT_TRUE(all_in_unit_range(v0));
 }
 
+// Seeds and seams, which the generic property table does not cover for this colour node: the
+// same seed gives the same picture, another seed another one, and the picture tiles.
+TEST(LibSplatterColor, SeededAndSeamless) {
+  NodeRun r;
+  r.type = "splatter_color";
+  r.size_log2 = 7;
+  r.inputs["Source"] = color_image(16, 16, [](int x, int y, int c) {
+    return c == 3 ? 1.f : 0.2f + 0.6f * float((x + 2 * y + 5 * c) % 16) / 15.f;
+  });
+  r.params = {{"Color_Var", Value{0.8f}}, {"randomseed", Value{int32_t{1}}}};
+  const Image a = r.run(), again = r.run();
+  EXPECT_EQ(max_abs_diff_f(a, again), 0.f);
+  r.params["randomseed"] = Value{int32_t{7}};
+  EXPECT_GT(mean_abs_diff(a, r.run()), 1e-3);
+  EXPECT_GT(interior_gradient(a), 0.0);
+  EXPECT_LE(border_gradient(a), 2.0 * interior_gradient(a) + 1e-4);
+}
+
 // The corpus instances of these nodes bind to their catalog entries (not kept as custom nodes).
 TEST(LibPattern2Corpus, InstancesBindToTheCatalog) {
   namespace fs = std::filesystem;
