@@ -12,6 +12,7 @@
 #include "core/file_util.h"
 #include "dataset/package_set.h"
 #include "fn/fn_dynamic.h"
+#include "fn/fn_ops.h"
 #include "graph/validate.h"
 #include "sbs/sbs_reader.h"
 
@@ -169,32 +170,6 @@ FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string,
   }
   if (spliced) compact_function(r);
   return r;
-}
-
-// Opcode of the function-graph constant of type `t`; null for types without one.
-const char* const_op(ValueType t) {
-  switch (t) {
-    case ValueType::Bool:
-      return "const_bool";
-    case ValueType::Int:
-      return "const_int1";
-    case ValueType::Int2:
-      return "const_int2";
-    case ValueType::Int3:
-      return "const_int3";
-    case ValueType::Int4:
-      return "const_int4";
-    case ValueType::Float:
-      return "const_float1";
-    case ValueType::Float2:
-      return "const_float2";
-    case ValueType::Float3:
-      return "const_float3";
-    case ValueType::Float4:
-      return "const_float4";
-    default:
-      return nullptr;
-  }
 }
 
 // Checks that the instance's effective base parameters are the defaults: then the inlined
@@ -387,15 +362,15 @@ class Prep {
           fp.function = b->second.function;
         } else {
           auto cv = convert_value(b->second.value, gp->type);
-          const char* op = const_op(gp->type);
-          if (!cv || !op)
+          const std::string_view op = const_opcode(gp->type);
+          if (!cv || op.empty())
             reject("cannot bind",
                    where + ": value of parameter '" + pid + "' is not a bool, int or float value");
           FunctionGraph f;
           FnNode c;
-          c.op = op;
+          c.op = std::string(op);
           c.type = gp->type;
-          c.data[op] = *cv;
+          c.data[c.op] = *cv;
           f.nodes.push_back(std::move(c));
           f.root = 0;
           fp.function = std::make_shared<const FunctionGraph>(std::move(f));

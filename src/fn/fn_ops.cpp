@@ -176,4 +176,29 @@ std::optional<ValueType> implied_result_type(std::string_view op,
   return std::nullopt;
 }
 
+std::string_view const_opcode(ValueType t) {
+  switch (t) {
+    case ValueType::Bool:
+      return "const_bool";
+    case ValueType::Int:
+      return "const_int1";
+    case ValueType::Int2:
+      return "const_int2";
+    case ValueType::Int3:
+      return "const_int3";
+    case ValueType::Int4:
+      return "const_int4";
+    case ValueType::Float:
+      return "const_float1";
+    case ValueType::Float2:
+      return "const_float2";
+    case ValueType::Float3:
+      return "const_float3";
+    case ValueType::Float4:
+      return "const_float4";
+    default:
+      return {};
+  }
+}
+
 }  // namespace mm

@@ -28,4 +28,8 @@ const std::vector<FnOpInfo>& fn_ops();
 std::optional<ValueType> implied_result_type(std::string_view op,
                                              const std::map<std::string, ValueType>& operands);
 
+// The const_* opcode that holds a literal of type `t` (const_float1, const_int2, ...); empty for
+// types without one (strings, gradients, curves).
+std::string_view const_opcode(ValueType t);
+
 }  // namespace mm

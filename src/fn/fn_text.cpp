@@ -148,36 +148,10 @@ void append_value(std::string& out, const Value& v) {
       v);
 }
 
-// The const_* opcode a literal value stands for.
-std::string_view literal_op(ValueType t) {
-  switch (t) {
-    case ValueType::Bool:
-      return "const_bool";
-    case ValueType::Int:
-      return "const_int1";
-    case ValueType::Int2:
-      return "const_int2";
-    case ValueType::Int3:
-      return "const_int3";
-    case ValueType::Int4:
-      return "const_int4";
-    case ValueType::Float:
-      return "const_float1";
-    case ValueType::Float2:
-      return "const_float2";
-    case ValueType::Float3:
-      return "const_float3";
-    case ValueType::Float4:
-      return "const_float4";
-    default:
-      return {};
-  }
-}
-
 bool is_literal_node(const FnNode& n) {
   if (!n.inputs.empty() || n.data.size() != 1) return false;
   const auto& [key, v] = *n.data.begin();
-  std::string_view op = literal_op(type_of(v));
+  std::string_view op = const_opcode(type_of(v));
   return !op.empty() && n.op == op && key == op && n.type == type_of(v);
 }
 
@@ -574,7 +548,7 @@ class Parser {
 
   int literal_node(Value v) {
     FnNode n;
-    n.op = std::string(literal_op(type_of(v)));
+    n.op = std::string(const_opcode(type_of(v)));
     n.type = type_of(v);
     n.data[n.op] = std::move(v);
     return add_node(std::move(n));
