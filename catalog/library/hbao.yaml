@@ -11,7 +11,7 @@ note: >-
   2^(k+1) px, weighted by clamp(radius x 2^(L-k-1) - 1, 0, 1), keeps its running maximum s; the
   occlusion s d / sqrt((s d)^2 + 1) with d = height depth in pixels (height_depth x size, or
   height_depth_cm / surface_size x size in world units) is averaged over the directions and the
-  output is 1 - that. Levels of weight 0 are skipped. gpu_optim is accepted and has no effect
+  output is 1 - that. Levels of weight 0 are skipped. gpu_optim [not implemented] is accepted and has no effect
   on the CPU engine; its default is [uncertain]. Wraps at the borders.
 inputs:
   - {name: input, type: gray, primary: true, doc: "Heightmap; unconnected is flat (white result)"}

@@ -22,8 +22,8 @@ note: >-
   hidden. Blending adds, takes the max, or adds (2 lum - 1) x pattern (add_sub) over
   background_color or the background input, times global_opacity, clamped to [0, 1]. Pattern
   image uses pattern_input_1..pattern_input_number (random or cycling), unconnected ones draw
-  nothing. Since all three blends are order independent, reverse_rendering_order does not change
-  the result here. Which of horizontal/vertical mask hides rows is [uncertain]; row-offset random
+  nothing. Since all three blends are order independent, reverse_rendering_order [not implemented]
+  does not change the result here. Which of horizontal/vertical mask hides rows is [uncertain]; row-offset random
   and the FX-map pattern shapes are statistically, not pixel, equivalent. Legacy package
   tile_generator.sbs outputs TileGenerator.
 inputs:

@@ -15,7 +15,8 @@ note: >-
   (pattern profile in every channel, or the sampled colour pattern input) times the tile colour
   and global_opacity is added to (add) or maxed with (max) background_color or the background
   input, per channel, clamped to [0, 1]. Designer's colour variant has no add_sub mode (the
-  reference lists add and max only). The per-channel colour randomisation is [uncertain]. Legacy
+  reference lists add and max only); both are order independent, so reverse_rendering_order
+  [not implemented] changes nothing. The per-channel colour randomisation is [uncertain]. Legacy
   packages (pkg://tile_generator_color of tile_generator_color.sbs) used Nb_X, Nb_Y, Middle_Size
   and Pattern_Type, accepted as aliases; whether Pattern_Type indices match the current pattern
   enum is [uncertain]; their Source input is pattern_input_1.

@@ -395,6 +395,28 @@ const std::vector<Context>& contexts() {
        "reverse_rendering_order",
        {{"scale", vf(2.f)}, {"color_random", vf(0.5f)}},
        "the order shows only where tiles of different colours overlap"},
+      {{"hbao"},
+       "use_world_units",
+       {{"height_depth", vf(0.5f)}},
+       "the world-unit defaults (30 cm over 300 cm) equal the relative default depth 0.1"},
+      {{"hbao"}, "surface_size", {{"use_world_units", vb(true)}}, "read in world units only"},
+      {{"hbao"}, "height_depth_cm", {{"use_world_units", vb(true)}}, "read in world units only"},
+      {{"splatter", "splatter_color"},
+       "Pan_X",
+       {{"Grid_Number", vi(0)}},
+       "the swept pans move a 16 x 16 grid by whole cells; one stamp shows them"},
+      {{"splatter", "splatter_color"},
+       "Pan_Y",
+       {{"Grid_Number", vi(0)}},
+       "the swept pans move a 16 x 16 grid by whole cells; one stamp shows them"},
+      {{"splatter", "splatter_color"},
+       "Disorder_Angle",
+       {{"Disorder", vf(50.f)}},
+       "the direction of a displacement that is zero at Disorder 0"},
+      {{"splatter", "splatter_color"},
+       "Disorder_Random",
+       {{"Disorder", vf(50.f)}},
+       "the direction of a displacement that is zero at Disorder 0"},
       {{"scratches_generator", "scratches_generator_normal"},
        "fade_length",
        {{"fade_mode", vi(3)}},
@@ -582,6 +604,11 @@ const std::vector<NotImplemented>& not_implemented() {
       {{"shape_glow_grayscale", "shape_drop_shadow_grayscale"},
        "input_is_premult",
        "the gray input is a mask: there is no colour to divide by the alpha"},
+      {{"tile_generator", "tile_generator_color"},
+       "reverse_rendering_order",
+       "all of Tile Generator's blends (add, max, alpha-free colour add/max) are order "
+       "independent, so the order cannot show"},
+      {{"hbao"}, "gpu_optim", "a GPU speed option of Designer; the CPU engine has no use for it"},
       {{"tile_sampler"},
        "reverse_rendering_order",
        "both gray blends (add/sub, max) are commutative here, so the order cannot show; "
@@ -597,11 +624,6 @@ const std::map<std::string, std::set<std::string>>& untriaged() {
   static const std::map<std::string, std::set<std::string>> t = {
       // Tile Generator's add and max blends are commutative, so the order cannot show; the
       // parameter doc says so, but the catalog note does not mark it [not implemented] yet.
-      {"tile_generator_color", {"reverse_rendering_order"}},
-      {"hbao", {"use_world_units", "surface_size", "height_depth_cm", "gpu_optim"}},
-      {"splatter", {"Pan_X", "Pan_Y", "Disorder_Angle", "Disorder_Random"}},
-      {"splatter_color", {"Pan_X", "Pan_Y", "Disorder_Angle", "Disorder_Random"}},
-      {"tile_generator", {"reverse_rendering_order"}},
   };
   return t;
 }
