@@ -621,10 +621,7 @@ const std::vector<NotImplemented>& not_implemented() {
 // context to add above, or a parameter we do not implement (then the node's catalog note says
 // so). The table may only shrink: an entry that now changes the output fails until removed.
 const std::map<std::string, std::set<std::string>>& untriaged() {
-  static const std::map<std::string, std::set<std::string>> t = {
-      // Tile Generator's add and max blends are commutative, so the order cannot show; the
-      // parameter doc says so, but the catalog note does not mark it [not implemented] yet.
-  };
+  static const std::map<std::string, std::set<std::string>> t = {};
   return t;
 }
 
