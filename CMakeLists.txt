@@ -14,11 +14,18 @@ option(MM_BUILD_BENCH "Build the benchmarks" ON)
 option(MM_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(MM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(MM_CCACHE "Compile through ccache when it is installed" ON)
+# Every translation unit parses the same standard (and, in tests, GoogleTest) headers: about a
+# second each of a cold build's compile time.
+option(MM_PCH "Precompile the standard and GoogleTest headers" ON)
 
 # Several build trees (release, asan, per-developer) compile the same sources: ccache shares them.
 if(MM_CCACHE)
   find_program(MM_CCACHE_PROGRAM ccache)
-  if(MM_CCACHE_PROGRAM)
+  if(MM_CCACHE_PROGRAM AND MM_PCH)
+    # ccache caches compiles that use a precompiled header only with these sloppiness settings.
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+        CCACHE_SLOPPINESS=pch_defines,time_macros ${MM_CCACHE_PROGRAM})
+  elseif(MM_CCACHE_PROGRAM)
     set(CMAKE_CXX_COMPILER_LAUNCHER "${MM_CCACHE_PROGRAM}")
   endif()
 endif()
@@ -65,6 +72,13 @@ target_compile_definitions(multimat_core PUBLIC MM_VERSION="${PROJECT_VERSION}"
 target_link_libraries(multimat_core PUBLIC yaml-cpp pugixml::pugixml nlohmann_json::nlohmann_json
                       PNG::PNG ZLIB::ZLIB PkgConfig::OPENEXR PkgConfig::CAIRO Threads::Threads
                       PkgConfig::HTTPLIB)
+# The standard headers most library sources include (docs/architecture.md, "Build").
+set(MM_PCH_STD_HEADERS <algorithm> <cmath> <cstdint> <cstdio> <cstring> <filesystem> <functional>
+    <map> <memory> <optional> <set> <string> <string_view> <variant> <vector>)
+if(MM_PCH)
+  target_precompile_headers(multimat_core PRIVATE ${MM_PCH_STD_HEADERS})
+  set_source_files_properties(${MM_CATALOG_CPP} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
 
 # Node implementations register themselves from static initializers: link the whole archive.
 add_library(multimat::lib INTERFACE IMPORTED)

@@ -12,6 +12,16 @@ target_compile_definitions(mm_test_support PUBLIC
   MM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   MM_BINARY_DIR="${CMAKE_BINARY_DIR}"
   MM_BINARY="$<TARGET_FILE:multimat>")
+# Test code is not what the tests measure: the library is built at -O3, the tests at a lighter
+# level that compiles in about two thirds of the time.
+set(MM_TEST_OPT_FLAGS "-O1" CACHE STRING "optimisation flags of the test sources in Release builds")
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(mm_test_support PUBLIC ${MM_TEST_OPT_FLAGS})
+endif()
+if(MM_PCH)
+  # One precompiled header for every test executable (same flags as the support library).
+  target_precompile_headers(mm_test_support PRIVATE ${MM_PCH_STD_HEADERS} <gtest/gtest.h>)
+endif()
 
 # MM_TEST_SHARDS = 0: one ctest test per gtest test (gtest_discover_tests). N > 0: each executable
 # runs as N ctest tests (gtest sharding), each running the tests that MM_TEST_FILTER selects.
@@ -32,6 +42,9 @@ foreach(dir ${MM_TEST_DIRS})
   add_executable(test_${area} ${sources})
   target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_${area} PRIVATE mm_test_support GTest::gtest_main)
+  if(MM_PCH)
+    target_precompile_headers(test_${area} REUSE_FROM mm_test_support)
+  endif()
   add_dependencies(test_${area} multimat)
   if(MM_TEST_SHARDS GREATER 0)
     # A few processes per executable instead of one per test: under the sanitizers, starting a
