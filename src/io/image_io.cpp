@@ -15,6 +15,7 @@
 #include <csetjmp>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -160,6 +161,37 @@ bool png_decode_raw(PngReadState& state, PngDecoded& out, std::string& size_erro
   return true;
 }
 
+// Writes a PNG of `height` rows that `row_at(y)` supplies (already in PNG's sample layout).
+// Returns false with `error` set on a libpng error. `row_at` runs inside libpng's setjmp region:
+// it must not create objects that need destruction.
+bool png_write_rows(std::string& out, char* error, int width, int height, int bits, int color_type,
+                    int zlib_level, bool no_filter,
+                    const std::function<const png_byte*(int)>& row_at) {
+  PngWriteState state{&out};
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, error, png_error_fn, png_warning_fn);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, &state, png_write_fn, png_flush_fn);
+  png_set_compression_level(png, zlib_level);
+  if (no_filter) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_set_IHDR(png, info, width, height, bits, color_type, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(row_at(y)));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
 // Returns false with `error` set on a libpng error.
 bool png_encode_raw(const Image& img, int bits, std::string& out, char* error) {
   // Quantize first (outside the setjmp region) into big-endian samples as PNG stores them.
@@ -184,58 +216,17 @@ bool png_encode_raw(const Image& img, int bits, std::string& out, char* error) {
       }
     }
   }
-  std::vector<png_bytep> rows(img.height());
-  for (int y = 0; y < img.height(); ++y) rows[y] = buf.data() + rowbytes * y;
-  PngWriteState state{&out};
-
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, error, png_error_fn, png_warning_fn);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_set_write_fn(png, &state, png_write_fn, png_flush_fn);
   // Fast zlib level: outputs are written often (previews, renders) and re-compressed rarely.
-  png_set_compression_level(png, 3);
-  png_set_IHDR(png, info, img.width(), img.height(), bits,
-               dst_c == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
+  return png_write_rows(out, error, img.width(), img.height(), bits,
+                        dst_c == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGBA, 3, false,
+                        [&](int y) { return buf.data() + rowbytes * y; });
 }
 
 bool png_encode_xrgb32(const unsigned char* data, int width, int height, int stride,
                        std::string& out, char* error) {
-  PngWriteState state{&out};
   std::vector<png_byte> row(static_cast<size_t>(width) * 3);
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, error, png_error_fn, png_warning_fn);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_set_write_fn(png, &state, png_write_fn, png_flush_fn);
-  png_set_compression_level(png, 1);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < height; ++y) {
+  // Graph pictures are re-encoded at every search step: the fastest zlib level, no filter.
+  return png_write_rows(out, error, width, height, 8, PNG_COLOR_TYPE_RGB, 1, true, [&](int y) {
     const unsigned char* src = data + static_cast<size_t>(y) * stride;
     for (int x = 0; x < width; ++x) {
       uint32_t v;
@@ -244,11 +235,8 @@ bool png_encode_xrgb32(const unsigned char* data, int width, int height, int str
       row[3 * x + 1] = static_cast<png_byte>((v >> 8) & 0xff);
       row[3 * x + 2] = static_cast<png_byte>(v & 0xff);
     }
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
+    return static_cast<const png_byte*>(row.data());
+  });
 }
 
 void check_writable(const fs::path& path, const Image& img) {
