@@ -15,7 +15,7 @@
 #include "engine/engine.h"
 #include "graph/graph.h"
 #include "nodes/lib_test_util.h"
-#include "sbs/sbs_reader.h"
+#include "support/corpus_binding.h"
 #include "support/golden.h"
 #include "support/one_node.h"
 #include "support/test_images.h"
@@ -318,9 +318,7 @@ TEST(LibCovErrors, BadParametersNameTheField) {
 
 // The corpus instances bind to these entries (not kept as custom nodes).
 TEST(LibCovCorpus, InstancesBindToTheCatalog) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(MM_SHARED_DIR) / "corpus" / "sbs";
-  if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
+  if (!std::filesystem::exists(corpus_dir())) GTEST_SKIP() << "no corpus";
   const std::map<std::string, std::pair<std::vector<std::string>, int>> files = {
       {"shape_stroke_grayscale",
        {{"Synthoid__substance-for-unity-extensions/Substances/Examples/Core/"
@@ -338,24 +336,16 @@ TEST(LibCovCorpus, InstancesBindToTheCatalog) {
       {"auto_levels", {{"frugbug__sd-nodes-fj/grunge_master/grunge_master.sbs"}, 2}},
   };
   for (const auto& [type, fc] : files) {
-    int bound = 0;
-    std::vector<std::string> custom;
-    for (const std::string& f : fc.first) {
-      SbsReadOptions o;
-      o.allow_outside_paths = true;  // only reading the node types
-      Package p = read_sbs_file(dir / f, o);
-      const std::string graph = type == "quantize_grayscale_2" ? "/quantize_grayscale"
-                                : type == "auto_levels_2"      ? "/auto_levels"
-                                                               : "/" + type;
-      for (const Graph& g : p.graphs)
-        for (const Node& n : g.nodes) {
-          if (n.type == type && !n.custom_def) ++bound;
-          if (n.custom_def && n.type.ends_with(graph)) custom.push_back(f + ": " + n.type);
-        }
-    }
-    EXPECT_EQ(bound, fc.second) << type;
-    EXPECT_TRUE(custom.empty()) << type << ": " << custom.size() << " unbound, first "
-                                << (custom.empty() ? "" : custom[0]);
+    CorpusBindingQuery q;
+    q.types = {type};
+    q.files = fc.first;
+    if (type == "quantize_grayscale_2") q.graph_of[type] = "quantize_grayscale";
+    if (type == "auto_levels_2") q.graph_of[type] = "auto_levels";
+    const CorpusBinding b = corpus_binding(q);
+    EXPECT_TRUE(b.missing.empty() && b.unread.empty()) << type;
+    EXPECT_EQ(b.bound_count(type), size_t(fc.second)) << type;
+    EXPECT_TRUE(b.unbound.empty()) << type << ": " << b.unbound.size() << " unbound, first "
+                                   << (b.unbound.empty() ? "" : b.unbound[0]);
   }
 }
 

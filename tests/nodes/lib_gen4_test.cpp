@@ -13,7 +13,7 @@
 
 #include "catalog/catalog.h"
 #include "nodes/lib_generator_props.h"
-#include "sbs/sbs_reader.h"
+#include "support/corpus_binding.h"
 #include "support/golden.h"
 #include "support/one_node.h"
 #include "support/values.h"
@@ -453,9 +453,7 @@ TEST(LibGen4, RtAoGoldenAndParameters) {
 // The corpus instances bind to their catalog entries (not kept as custom nodes), the legacy
 // Tile Generator Color (Nb_X, Source, TileGenerator_Color) included.
 TEST(LibGen4Corpus, InstancesBindToTheCatalog) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(MM_SHARED_DIR) / "corpus" / "sbs";
-  if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
+  if (!std::filesystem::exists(corpus_dir())) GTEST_SKIP() << "no corpus";
   const char* files[] = {"frugbug__sd-nodes-fj/quick_height/quick_height.sbs",
                          "gbtunney__gbt-substance2023/packages/blend-colorize/tests/BlendTools.sbs",
                          "i-yam-jeremy__sd-l-system/L-System.sbs",
@@ -468,31 +466,20 @@ TEST(LibGen4Corpus, InstancesBindToTheCatalog) {
                                               {"splatter_circular", 1},
                                               {"splatter_circular_color", 1},
                                               {"tile_generator_color", 4}};
-  std::map<std::string, size_t> bound;
-  std::vector<std::string> custom;
+  CorpusBindingQuery q;
+  for (const auto& [name, count] : want) q.types.push_back(name);
+  q.files.assign(std::begin(files), std::end(files));
   bool legacy_source = false;
-  for (const char* f : files) {
-    if (!fs::exists(dir / f)) continue;
-    SbsReadOptions opts;
-    opts.allow_outside_paths = true;
-    Package p = read_sbs_file(dir / f, opts);
-    for (const Graph& g : p.graphs)
-      for (const Node& n : g.nodes)
-        for (const auto& [name, count] : want) {
-          if (n.type == name && !n.custom_def) {
-            ++bound[name];
-            if (name == "tile_generator_color" && n.inputs.count("pattern_input_1"))
-              legacy_source = true;
-          }
-          const std::string suffix = "/" + name;
-          if (n.custom_def && n.type.size() > suffix.size() &&
-              n.type.compare(n.type.size() - suffix.size(), suffix.size(), suffix) == 0)
-            custom.push_back(std::string(f) + ": " + n.type);
-        }
-  }
-  for (const auto& [name, count] : want) EXPECT_GE(bound[name], count) << name;
-  EXPECT_TRUE(custom.empty()) << custom.size() << " unbound, first "
-                              << (custom.empty() ? "" : custom[0]);
+  q.on_bound = [&](const std::string&, const Node& n) {
+    if (n.type == "tile_generator_color" && n.inputs.count("pattern_input_1")) legacy_source = true;
+  };
+  const CorpusBinding b = corpus_binding(q);
+  EXPECT_TRUE(b.missing.empty()) << b.missing.size() << " missing, first " << b.missing[0];
+  EXPECT_TRUE(b.unread.empty()) << b.unread.size() << " unread, first " << b.unread[0];
+  for (const auto& [name, count] : want)
+    EXPECT_GE(b.bound_count(name), count) << name;
+  EXPECT_TRUE(b.unbound.empty()) << b.unbound.size() << " unbound, first "
+                                 << (b.unbound.empty() ? "" : b.unbound[0]);
   EXPECT_TRUE(legacy_source) << "the legacy Source slot did not map to pattern_input_1";
 }
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "nodes/lib_generator_props.h"
-#include "sbs/sbs_reader.h"
+#include "support/corpus_binding.h"
 
 namespace mm::test::libgen::props {
 namespace {
@@ -202,9 +202,7 @@ TEST(LibNoise2, BadParametersAreUserErrorsNamingTheField) {
 
 // Corpus instances of the nodes bind to their catalog entries (not kept as custom nodes).
 TEST(LibNoise2, CorpusInstancesBind) {
-  namespace fs = std::filesystem;
-  const fs::path corpus = fs::path(MM_SHARED_DIR) / "corpus" / "sbs";
-  if (!fs::exists(corpus)) GTEST_SKIP() << "no corpus at " << corpus;
+  if (!std::filesystem::exists(corpus_dir())) GTEST_SKIP() << "no corpus at " << corpus_dir();
   const std::pair<const char*, const char*> cases[] = {
       {"grondag__Hard-Science-Old/textures/procedural/stone.sbs", "perlin_noise_zoom"},
       {"grondag__Hard-Science-Old/textures/procedural/stone.sbs", "perlin_noise_1"},
@@ -227,20 +225,14 @@ TEST(LibNoise2, CorpusInstancesBind) {
       {"grondag__Hard-Science-Old/textures/procedural/AdversityBigTex.sbs", "plasma"},
   };
   for (const auto& [file, type] : cases) {
-    const fs::path path = corpus / file;
-    if (!fs::exists(path)) {
-      ADD_FAILURE() << "missing corpus file " << path;
-      continue;
-    }
-    SbsReadOptions opts;
-    opts.allow_outside_paths = true;  // some corpus packages reference files beside them
-    Package p = read_sbs_file(path, opts);
-    int bound = 0, custom = 0;
-    for (const Graph& g : p.graphs)
-      for (const Node& n : g.nodes)
-        if (n.type == type) (n.custom_def ? custom : bound)++;
-    EXPECT_GT(bound, 0) << type << " in " << file << " (" << custom << " kept as custom)";
-    EXPECT_EQ(custom, 0) << type << " in " << file;
+    CorpusBindingQuery q;
+    q.types = {type};
+    q.files = {file};
+    const CorpusBinding b = corpus_binding(q);
+    EXPECT_TRUE(b.missing.empty() && b.unread.empty()) << file;
+    EXPECT_GT(b.bound_count(type), 0u) << type << " in " << file;
+    EXPECT_TRUE(b.unbound.empty())
+        << type << " in " << file << ": " << b.unbound.size() << " kept as custom";
   }
 }
 

@@ -12,7 +12,7 @@
 
 #include "nodes/lib_generator_props.h"
 #include "nodes/pixel_test_util.h"
-#include "sbs/sbs_reader.h"
+#include "support/corpus_binding.h"
 #include "support/golden.h"
 
 namespace mm::test::libgen::props {
@@ -425,9 +425,7 @@ TEST(LibSplatterColor, SeededAndSeamless) {
 
 // The corpus instances of these nodes bind to their catalog entries (not kept as custom nodes).
 TEST(LibPattern2Corpus, InstancesBindToTheCatalog) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(MM_SHARED_DIR) / "corpus" / "sbs";
-  if (!fs::exists(dir)) GTEST_SKIP() << "no corpus";
+  if (!std::filesystem::exists(corpus_dir())) GTEST_SKIP() << "no corpus";
   const char* files[] = {
       "Synthoid__substance-for-unity-extensions/Substances/Examples/Core/EngineInitialization.sbs",
       "Synthoid__substance-for-unity-extensions/Substances/Unit Tests/UnitTests.sbs",
@@ -455,27 +453,16 @@ TEST(LibPattern2Corpus, InstancesBindToTheCatalog) {
                                               {"gradient_circular", 2},
                                               {"gradient_linear_3", 3},
                                               {"polygon_2", 2}};
-  std::map<std::string, size_t> bound;
-  std::vector<std::string> custom;
-  for (const char* f : files) {
-    if (!fs::exists(dir / f)) continue;
-    // Only node bindings are checked here: resource paths outside the package are allowed.
-    SbsReadOptions opts;
-    opts.allow_outside_paths = true;
-    Package p = read_sbs_file(dir / f, opts);
-    for (const Graph& g : p.graphs)
-      for (const Node& n : g.nodes)
-        for (const auto& [name, count] : want) {
-          if (n.type == name && !n.custom_def) ++bound[name];
-          const std::string suffix = "/" + name;
-          if (n.custom_def && n.type.size() > suffix.size() &&
-              n.type.compare(n.type.size() - suffix.size(), suffix.size(), suffix) == 0)
-            custom.push_back(std::string(f) + ": " + n.type);
-        }
-  }
-  for (const auto& [name, count] : want) EXPECT_GE(bound[name], count) << name;
-  EXPECT_TRUE(custom.empty()) << custom.size() << " unbound, first "
-                              << (custom.empty() ? "" : custom[0]);
+  CorpusBindingQuery q;
+  for (const auto& [name, count] : want) q.types.push_back(name);
+  q.files.assign(std::begin(files), std::end(files));
+  const CorpusBinding b = corpus_binding(q);
+  EXPECT_TRUE(b.missing.empty()) << b.missing.size() << " missing, first " << b.missing[0];
+  EXPECT_TRUE(b.unread.empty()) << b.unread.size() << " unread, first " << b.unread[0];
+  for (const auto& [name, count] : want)
+    EXPECT_GE(b.bound_count(name), count) << name;
+  EXPECT_TRUE(b.unbound.empty()) << b.unbound.size() << " unbound, first "
+                                 << (b.unbound.empty() ? "" : b.unbound[0]);
 }
 
 }  // namespace
