@@ -17,6 +17,7 @@
 #include "core/value.h"
 #include "engine/engine.h"
 #include "graph/graph.h"
+#include "nodes/lib_test_util.h"
 #include "sbs/sbs_reader.h"
 #include "support/golden.h"
 #include "support/one_node.h"
@@ -90,25 +91,9 @@ struct ToneRun {
   }
 };
 
-double mean_abs_diff(const Image& a, const Image& b) {
-  EXPECT_EQ(a.size(), b.size());
-  double s = 0;
-  const size_t n = std::min(a.size(), b.size());
-  for (size_t i = 0; i < n; ++i) s += std::abs(a.data()[i] - b.data()[i]);
-  return n ? s / static_cast<double>(n) : 0.0;
-}
-float max_abs_diff(const Image& a, const Image& b) {
-  EXPECT_EQ(a.size(), b.size());
-  float m = 0.f;
-  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    m = std::max(m, std::abs(a.data()[i] - b.data()[i]));
-  return m;
-}
-double mean(const Image& img) {
-  double s = 0;
-  for (size_t i = 0; i < img.size(); ++i) s += img.data()[i];
-  return img.size() ? s / static_cast<double>(img.size()) : 0.0;
-}
+using libgen::max_abs_diff_f;
+using libgen::mean;
+using libgen::mean_abs_diff;
 
 // ---------------------------------------------------------------------------------------------
 // Property table
@@ -456,7 +441,7 @@ TEST_P(LibTone, NoSeams) {
   const auto oa = a.outputs(), ob = b.outputs();
   ASSERT_EQ(oa.size(), ob.size());
   for (size_t k = 0; k < oa.size(); ++k)
-    EXPECT_LE(max_abs_diff(shift_wrap(oa[k], 13, 7), ob[k]), 2e-5f)
+    EXPECT_LE(max_abs_diff_f(shift_wrap(oa[k], 13, 7), ob[k]), 2e-5f)
         << spec().type << " output " << k;
 }
 
@@ -465,11 +450,11 @@ TEST_P(LibTone, Seeded) {
   const auto b = run({{"randomseed", I(7)}}).outputs();
   ASSERT_EQ(a.size(), b.size());
   for (size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(max_abs_diff(a[k], a2[k]), 0.f) << "same seed, different output";
+    EXPECT_EQ(max_abs_diff_f(a[k], a2[k]), 0.f) << "same seed, different output";
     if (spec().random)
       EXPECT_GT(mean_abs_diff(a[k], b[k]), 0.01) << "different seeds give the same output";
     else
-      EXPECT_EQ(max_abs_diff(a[k], b[k]), 0.f) << spec().type << " depends on the seed";
+      EXPECT_EQ(max_abs_diff_f(a[k], b[k]), 0.f) << spec().type << " depends on the seed";
   }
 }
 
@@ -627,7 +612,7 @@ TEST(LibToneExact, SplitMergeRoundTrips) {
   merge.type = "rgba_merge";
   merge.inputs = {{"R", ch[0]}, {"G", ch[1]}, {"B", ch[2]}, {"A", ch[3]}};
   merge.size_log2 = 5;
-  EXPECT_EQ(max_abs_diff(merge.image(), src), 0.f);
+  EXPECT_EQ(max_abs_diff_f(merge.image(), src), 0.f);
   ToneRun asplit;
   asplit.type = "rgb_a_split";
   asplit.inputs["RGBA"] = src;
@@ -640,7 +625,7 @@ TEST(LibToneExact, SplitMergeRoundTrips) {
   amerge.type = "rgb_a_merge";
   amerge.inputs = {{"RGB", ra[0]}, {"A", ra[1]}};
   amerge.size_log2 = 5;
-  EXPECT_EQ(max_abs_diff(amerge.image(), src), 0.f);
+  EXPECT_EQ(max_abs_diff_f(amerge.image(), src), 0.f);
 }
 
 TEST(LibToneExact, ConversionsRoundTripAndKnownValues) {
@@ -657,7 +642,7 @@ TEST(LibToneExact, ConversionsRoundTripAndKnownValues) {
   b.type = "premult_to_straight";
   b.inputs["input"] = a.image();
   b.size_log2 = 4;
-  EXPECT_LE(max_abs_diff(b.image(), src), 1e-5f);
+  EXPECT_LE(max_abs_diff_f(b.image(), src), 1e-5f);
 }
 
 std::vector<float> blend_px(const std::string& type, std::vector<float> fg, std::vector<float> bg,
@@ -795,8 +780,8 @@ TEST(LibToneExact, HeightFrequenciesSplitAddsBackToTheHeight) {
         worst, std::abs(o[0].data()[i] + o[1].data()[i] - 0.5f - r.inputs["Height"].data()[i]));
   EXPECT_LE(worst, 1e-5f);
   // The blur removes detail: less variation than the input.
-  EXPECT_LT(max_abs_diff(o[0], solid(64, {static_cast<float>(mean(o[0]))})),
-            max_abs_diff(r.inputs["Height"], solid(64, {static_cast<float>(mean(o[0]))})));
+  EXPECT_LT(max_abs_diff_f(o[0], solid(64, {static_cast<float>(mean(o[0]))})),
+            max_abs_diff_f(r.inputs["Height"], solid(64, {static_cast<float>(mean(o[0]))})));
 }
 
 TEST(LibToneExact, ChannelsAndKeying) {
