@@ -115,6 +115,8 @@ int render_graph(const CliOptions& o, const cli::LoadedGraph& loaded, const fs::
   eo.seed = o.seed;
   if (o.size) eo.size_log2 = Int2{log2_exact(*o.size), log2_exact(*o.size)};
   if (o.memory_budget_mib) eo.memory_budget = *o.memory_budget_mib << 20;
+  // Only the outputs are written, unless every node gets a preview.
+  eo.keep_intermediates = !o.previews.empty();
 
   const std::set<std::string> input_ids = graph_input_ids(g, cat);
   for (const auto& [name, file] : o.inputs) {

@@ -113,6 +113,7 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
   EvalOptions eo;
   eo.size_log2 = Int2{opts.size_log2, opts.size_log2};
   eo.memory_budget = opts.memory_budget;
+  eo.keep_intermediates = false;  // only whether each node ran is read
   eo.pool = &pool;
   eo.functions = functions;  // the package's own function graphs
   eo.load_resource = [](const std::string& path) -> ImagePtr {
@@ -535,9 +536,9 @@ std::string coverage_markdown(const CoverageReport& r, const CoverageOptions& op
   const int kept = static_cast<int>(r.prepped.size());
   const int kept_ok = executed_count(r.prepped);
   char limits[160];
-  std::snprintf(limits, sizeof limits, "%d x %d px, at most %g s and %llu MiB of images per graph",
-                px, px, opts.timeout_seconds,
-                static_cast<unsigned long long>(opts.memory_budget >> 20));
+  std::snprintf(limits, sizeof limits,
+                "%d x %d px, at most %g s and %llu MiB of images alive at once per graph", px, px,
+                opts.timeout_seconds, static_cast<unsigned long long>(opts.memory_budget >> 20));
   s << "# Corpus execution\n\n";
   const int unreadable = static_cast<int>(std::count_if(
       r.dropped.begin(), r.dropped.end(), [](const CoverageRow& d) { return d.graph.empty(); }));

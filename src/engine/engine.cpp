@@ -14,6 +14,15 @@ namespace mm {
 
 namespace {
 
+// Runs `f` when the scope ends, however it ends.
+template <class F>
+struct AtExit {
+  F f;
+  ~AtExit() { f(); }
+};
+template <class F>
+AtExit(F) -> AtExit<F>;
+
 DynamicResolver& dynamic_resolver() {
   static DynamicResolver r;
   return r;
@@ -374,10 +383,10 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     std::vector<ValueSrc> value_src;
     int tiling = 3, format = 0;
     uint32_t seed = 0;
+    uint64_t bytes = 0;  // estimated size of the outputs
     bool ok = false;
   };
   std::vector<Plan> plans(n);
-  uint64_t estimated = 0;
   DynamicContext dctx{g, opts, parent, opts.seed};
   const uint64_t functions_hash = hash_package_functions(opts.functions);
 
@@ -544,15 +553,52 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
       }
     }
     r.hash = h.value();
-    for (int c : p.out_channels) estimated += uint64_t(r.width) * r.height * c * sizeof(float);
+    // A value output is a 1x1 image of its components, whatever the node's size.
+    for (size_t k = 0; k < p.out_channels.size(); ++k)
+      p.bytes += k < def.outputs.size() && def.outputs[k].value
+                     ? 4 * sizeof(float)
+                     : uint64_t(r.width) * r.height * p.out_channels[k] * sizeof(float);
     p.ok = true;
+  }
+
+  // Consumers of each output still to run (value connections included), and the nodes whose
+  // outputs the caller asked for: without intermediates, an output is released when its last
+  // consumer has run, unless it is a target; outputs nothing consumes stay.
+  std::vector<int> uses(n, 0);
+  std::vector<char> kept(n, 0);
+  auto for_each_source = [&](int i, auto&& f) {
+    for (int src : plans[i].input_src)
+      if (src >= 0) f(src);
+    for (const auto& vs : plans[i].value_src) f(vs.src);
+  };
+  for (int i : *order)
+    if (needed[i] && plans[i].ok) for_each_source(i, [&](int src) { ++uses[src]; });
+  for (const auto& t : opts.targets)
+    if (auto it = index.find(t); it != index.end()) kept[it->second] = 1;
+  uint64_t estimated = 0;
+  if (opts.keep_intermediates) {
+    for (int i : *order)
+      if (needed[i] && plans[i].ok) estimated += plans[i].bytes;
+  } else {
+    // The peak of the live outputs over the execution order: a node's inputs are live while
+    // it runs, next to its own outputs.
+    std::vector<int> left = uses;
+    uint64_t live = 0;
+    for (int i : *order) {
+      if (!needed[i] || !plans[i].ok) continue;
+      live += plans[i].bytes;
+      estimated = std::max(estimated, live);
+      for_each_source(i, [&](int src) {
+        if (--left[src] == 0 && !kept[src]) live -= plans[src].bytes;
+      });
+    }
   }
 
   if (estimated > opts.memory_budget) {
     Diagnostic d;
     d.graph = g.name;
-    d.message = "graph needs about " + std::to_string(estimated >> 20) +
-                " MiB of images, over the memory budget of " +
+    d.message = "graph needs about " + std::to_string(estimated >> 20) + " MiB of images" +
+                (opts.keep_intermediates ? "" : " at once") + ", over the memory budget of " +
                 std::to_string(opts.memory_budget >> 20) +
                 " MiB (use a smaller size or raise the budget)";
     res.diagnostics.push_back(d);
@@ -571,6 +617,13 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
       ++res.failed;
       continue;
     }
+    // However this node ends (run, reused, failed), its inputs have one consumer less.
+    AtExit release_inputs{[&] {
+      if (opts.keep_intermediates) return;
+      for_each_source(i, [&](int src) {
+        if (--uses[src] == 0 && !kept[src]) res.nodes[src].outputs.clear();
+      });
+    }};
     bool inputs_ready = true;
     for (int src : p.input_src)
       if (src >= 0 && !done[src]) inputs_ready = false;
@@ -685,7 +738,8 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     r.executed = true;
     done[i] = 1;
     ++res.executed;
-    cache_put(r.hash, r.outputs);
+    // Without intermediates only what the result keeps is cached: the cache would hold the rest.
+    if (opts.keep_intermediates || kept[i] || uses[i] == 0) cache_put(r.hash, r.outputs);
   }
   return res;
 }

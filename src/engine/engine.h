@@ -36,8 +36,15 @@ struct EvalOptions {
   // Folder that relative file paths of Text fonts and SVG documents resolve in (never
   // outside it); empty: such paths are refused.
   std::string resource_dir;
-  uint64_t memory_budget = 8ull << 30;  // estimated bytes of all node outputs
-  ThreadPool* pool = nullptr;           // null: ThreadPool::global()
+  // Estimated bytes of images the evaluation may hold: every node output when intermediates
+  // are kept, else the peak of the live outputs over the execution order.
+  uint64_t memory_budget = 8ull << 30;
+  // True: every node's outputs stay in the result and in the engine's cache (incremental
+  // evaluation, previews of every node). False: an output is released once its last consumer
+  // has run and is not cached; only the targets (or, without targets, the nodes nothing
+  // consumes: the graph outputs) keep theirs. For callers that read the outputs only.
+  bool keep_intermediates = true;
+  ThreadPool* pool = nullptr;  // null: ThreadPool::global()
   // Only evaluate what these node ids need (empty: every node).
   std::vector<std::string> targets;
   // Function graphs of the package the graph comes from (<function>), callable by `instance`
@@ -47,7 +54,8 @@ struct EvalOptions {
 };
 
 struct NodeResult {
-  std::vector<ImagePtr> outputs;  // empty when the node failed or was skipped
+  // Empty when the node failed or was skipped, or was released (EvalOptions::keep_intermediates).
+  std::vector<ImagePtr> outputs;
   uint64_t hash = 0;
   int width = 0, height = 0;
   int width_log2 = 0, height_log2 = 0;

@@ -42,7 +42,16 @@ void t_add(NodeContext& c) {
     out.data()[i] = (a ? a->data()[i] : 0.f) + (b ? b->data()[i] : 0.f) + off;
 }
 
+// t_value: a value node, its output a 1x1 image of (value, value, value, 1).
+void t_value(NodeContext& c) {
+  ++g_runs;
+  auto img = std::make_shared<Image>(1, 1, 4);
+  for (int k = 0; k < 4; ++k) img->data()[k] = k == 3 ? 1.f : c.f("value");
+  c.outputs[0] = img;
+}
+
 MM_REGISTER_NODE("t_const", t_const);
+MM_REGISTER_NODE("t_value", t_value);
 MM_REGISTER_NODE("t_add", t_add);
 
 const Catalog& test_catalog() {
@@ -63,6 +72,14 @@ common_params:
   params:
     - {name: value, type: float, default: 0.5, doc: v}
     - {name: noisy, type: bool, default: false, doc: n}
+- name: t_value
+  kind: atomic
+  filter: t_value
+  label: Value
+  doc: value
+  outputs: [{name: output, type: color, value: true}]
+  params:
+    - {name: value, type: float, default: 0.5, doc: v}
 - name: t_add
   kind: atomic
   filter: t_add
@@ -228,6 +245,88 @@ TEST(Engine, RefusesGraphsOverTheMemoryBudget) {
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(g_runs.load(), 0);  // refused before running anything
   EXPECT_NE(to_string(r.diagnostics).find("memory budget"), std::string::npos);
+}
+
+TEST(Engine, WithoutIntermediatesTheBudgetBoundsThePeak) {
+  // chain(7) at 4096² gray: 8 images of 64 MiB = 512 MiB in all, but a node needs only its
+  // input and its own output alive: 128 MiB.
+  Graph g = chain(7);
+  EvalOptions o;
+  o.size_log2 = Int2{12, 12};
+  o.memory_budget = 200ull << 20;
+  o.keep_intermediates = false;
+  Engine e(test_catalog());
+  auto r = e.evaluate(g, o);
+  ASSERT_TRUE(r.ok()) << to_string(r.diagnostics);
+  ASSERT_TRUE(r.image(g, "a7"));
+  EXPECT_NEAR(r.image(g, "a7")->data()[0], 0.07f, 1e-5);
+  // Intermediates were released (every node ran) and not cached: only the last image stays.
+  for (const char* id : {"c", "a1", "a6"}) {
+    EXPECT_TRUE(r.nodes[g.index_of(id)].ok) << id;
+    EXPECT_TRUE(r.nodes[g.index_of(id)].outputs.empty()) << id;
+  }
+  EXPECT_EQ(e.cache_bytes(), 64ull << 20);
+  // The same graph keeping its intermediates needs the sum, over the budget.
+  o.keep_intermediates = true;
+  auto k = Engine(test_catalog()).evaluate(g, o);
+  EXPECT_FALSE(k.ok());
+  EXPECT_NE(to_string(k.diagnostics).find("512 MiB of images, over the memory budget of 200"),
+            std::string::npos)
+      << to_string(k.diagnostics);
+}
+
+TEST(Engine, WithoutIntermediatesAPeakOverTheBudgetIsRefused) {
+  // s1 = c + k1, s2 = s1 + k2, run in node order: when s1 runs, c, k1, k2 and s1 are alive,
+  // 4 x 64 MiB (at 4096² gray); c and k1 are released after it.
+  Graph g;
+  g.name = "fan";
+  g.nodes = {konst("c", 0.f), konst("k1", 0.25f), konst("k2", 0.5f), add("s1", "c", "k1"),
+             add("s2", "s1", "k2")};
+  EvalOptions o;
+  o.size_log2 = Int2{12, 12};
+  o.keep_intermediates = false;
+  o.memory_budget = 200ull << 20;
+  g_runs = 0;
+  auto r = Engine(test_catalog()).evaluate(g, o);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(g_runs.load(), 0);
+  EXPECT_NE(to_string(r.diagnostics).find("256 MiB of images at once, over the memory budget"),
+            std::string::npos)
+      << to_string(r.diagnostics);
+  o.memory_budget = 256ull << 20;
+  auto ok = Engine(test_catalog()).evaluate(g, o);
+  ASSERT_TRUE(ok.ok()) << to_string(ok.diagnostics);
+  EXPECT_NEAR(ok.image(g, "s2")->data()[0], 0.75f, 1e-5);
+}
+
+TEST(Engine, ValueNodesAreNotCountedAsImages) {
+  // 100 value nodes at 4096²: 16 bytes each, not 100 colour images of 256 MiB.
+  Graph g = chain(1);
+  for (int k = 0; k < 100; ++k) {
+    Node v = make("v" + std::to_string(k), "t_value");
+    g.nodes.push_back(v);
+  }
+  EvalOptions o;
+  o.size_log2 = Int2{12, 12};
+  o.memory_budget = 130ull << 20;  // c and a1: 128 MiB
+  auto r = Engine(test_catalog()).evaluate(g, o);
+  ASSERT_TRUE(r.ok()) << to_string(r.diagnostics);
+  EXPECT_EQ(r.image(g, "v7")->width(), 1);
+}
+
+TEST(Engine, IntermediatesAreKeptByDefault) {
+  // The incremental path: every output stays in the result and in the cache.
+  Engine e(test_catalog());
+  Graph g = chain(3);
+  auto r = e.evaluate(g, small());
+  ASSERT_TRUE(r.ok());
+  for (const auto& n : r.nodes) EXPECT_EQ(n.outputs.size(), 1u);
+  EXPECT_EQ(e.cache_bytes(), 4u * 16 * 16 * sizeof(float));
+  g.find("a3")->params["offset"].value = 0.5f;
+  g_runs = 0;
+  r = e.evaluate(g, small());
+  EXPECT_EQ(g_runs.load(), 1);
+  EXPECT_EQ(r.reused, 3);
 }
 
 TEST(Engine, FailedNodeIsIsolated) {
