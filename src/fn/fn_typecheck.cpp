@@ -392,25 +392,30 @@ class Checker {
     if (it == n.data.end() || !std::holds_alternative<std::string>(it->second))
       fail(i, "", "data 'instance' must be the function path (a string)");
     std::string name = instance_callee_name(std::get<std::string>(it->second));
-    if (fns_)
-      if (const FunctionDef* fp = find_package_function(*fns_, std::get<std::string>(it->second))) {
-        const FunctionDef& f = *fp;
-        for (const auto& [slot, src] : n.inputs) {
-          const GraphParam* p = nullptr;
-          for (const auto& q : f.inputs)
-            if (q.id == slot) p = &q;
-          if (!p) fail(i, slot, "function '" + name + "' has no input '" + slot + "'");
-          if (t.types[src] != p->type)
-            fail(i, slot, "expected " + tn(p->type) + ", got " + tn(t.types[src]));
-        }
-        for (const auto& q : f.inputs) t.slot_types[i][q.id] = q.type;
-        if (n.type != f.type && !n.data.count(kFnRawTypeKey))
-          fail(i, "",
-               "declares result type " + tn(n.type) + " but function '" + name + "' returns " +
-                   tn(f.type));
-        t.types[i] = f.type;
-        return;
+    const FunctionDef* fp = nullptr;
+    try {
+      if (fns_) fp = find_package_function(*fns_, std::get<std::string>(it->second));
+    } catch (const UserError& e) {
+      fail(i, "", e.diagnostic().message);
+    }
+    if (fp) {
+      const FunctionDef& f = *fp;
+      for (const auto& [slot, src] : n.inputs) {
+        const GraphParam* p = nullptr;
+        for (const auto& q : f.inputs)
+          if (q.id == slot) p = &q;
+        if (!p) fail(i, slot, "function '" + name + "' has no input '" + slot + "'");
+        if (t.types[src] != p->type)
+          fail(i, slot, "expected " + tn(p->type) + ", got " + tn(t.types[src]));
       }
+      for (const auto& q : f.inputs) t.slot_types[i][q.id] = q.type;
+      if (n.type != f.type && !n.data.count(kFnRawTypeKey))
+        fail(i, "",
+             "declares result type " + tn(n.type) + " but function '" + name + "' returns " +
+                 tn(f.type));
+      t.types[i] = f.type;
+      return;
+    }
     // A library function implemented natively: check it as that opcode.
     if (!is_library_function(name))
       fail(i, "",
@@ -480,10 +485,21 @@ const FunctionDef* find_package_function(const std::vector<FunctionDef>& fns,
     }
   for (const FunctionDef& f : fns)
     if (f.identifier == full) return &f;
+  // Else by the last name. A function in a folder found that way does not hide a library
+  // function of that exact name, and two such functions are an error (none is the one meant).
   const std::string name = instance_callee_name(path);
-  for (const FunctionDef& f : fns)
-    if (instance_callee_name(f.identifier) == name) return &f;
-  return nullptr;
+  const FunctionDef* found = nullptr;
+  for (const FunctionDef& f : fns) {
+    if (instance_callee_name(f.identifier) != name) continue;
+    if (found)
+      throw UserError("", "",
+                      "function path '" + std::string(full) + "' names package functions '" +
+                          found->identifier + "' and '" + f.identifier +
+                          "' alike (only their last name matches); name the folder");
+    found = &f;
+  }
+  if (found && found->identifier != name && is_library_function(name)) return nullptr;
+  return found;
 }
 
 std::string instance_callee_name(std::string_view path) {

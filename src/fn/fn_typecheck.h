@@ -32,7 +32,9 @@ FnTyping typecheck_function(const FunctionGraph& g,
 // "oneminus".
 std::string instance_callee_name(std::string_view path);
 // The package function an instance path calls: the function of that identifier (folders
-// included, "functions/f"), else the first whose last path component is the callee name.
+// included, "functions/f"), else the one whose last path component is the callee name, unless
+// it is in a folder and a library function has that name (null: the library function). Throws
+// UserError when several functions match by the last name only.
 const FunctionDef* find_package_function(const std::vector<FunctionDef>& fns,
                                          std::string_view path);
 // Library functions of sbs://functions.sbs that multimat implements natively (Pi, oneminus...).

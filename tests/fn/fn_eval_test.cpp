@@ -279,6 +279,35 @@ TEST(FnEval, LibraryFunctions) {
   EXPECT_FLOAT_EQ(evf("instance:float(; 'sbs://functions.sbs/Functions/Math/Pi')"), pi);
 }
 
+TEST(FnEval, PackageFunctionsFoundByTheirLastName) {
+  GraphParam x;
+  x.id = "x";
+  x.type = ValueType::Float;
+  x.default_value = 0.f;
+  std::vector<FunctionDef> fns(2);
+  fns[0].identifier = "utils/oneminus";  // not the library's: 42
+  fns[0].inputs = {x};
+  fns[0].body = parse_function("42.0");
+  fns[1].identifier = "utils/half";
+  fns[1].inputs = {x};
+  fns[1].body = parse_function("mul(get_float1('x'), 0.5)");
+  FnEnv env = params_env();
+  env.functions = &fns;
+  // The exact path finds the package function; a bare name that a library function has exactly
+  // is the library function, not a package function of that last name in a folder.
+  EXPECT_EQ(ev("instance:float(x=0.25; 'pkg:///utils/oneminus')", env), Value(42.f));
+  EXPECT_EQ(ev("instance:float(x=0.25; 'pkg:///oneminus')", env), Value(0.75f));
+  // Without a library function of that name, the last name still finds it.
+  EXPECT_EQ(ev("instance:float(x=3.0; 'pkg:///half')", env), Value(1.5f));
+  // Two package functions of that last name: an error naming both.
+  fns.push_back(fns[1]);
+  fns[2].identifier = "other/half";
+  const std::string err = error_of("instance:float(x=3.0; 'pkg:///half')", env);
+  EXPECT_NE(err.find("names package functions 'utils/half' and 'other/half'"), std::string::npos)
+      << err;
+  EXPECT_EQ(ev("instance:float(x=3.0; 'pkg:///other/half')", env), Value(1.5f));
+}
+
 TEST(FnEval, InstancesInlinePackageFunctions) {
   std::vector<FunctionDef> fns(2);
   fns[0].identifier = "scale_add";
