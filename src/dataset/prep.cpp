@@ -13,6 +13,7 @@
 #include "dataset/package_set.h"
 #include "fn/fn_dynamic.h"
 #include "fn/fn_ops.h"
+#include "fn/fn_typecheck.h"
 #include "graph/validate.h"
 #include "sbs/sbs_reader.h"
 
@@ -119,8 +120,36 @@ void compact_function(FunctionGraph& fn) {
 // graphs have no string constant, so a bound string is read from there.
 using StringParamFn = std::function<std::string(const std::string& name, const std::string& v)>;
 
+// The result type of an instance's dynamic value. Function graphs are strictly typed (no
+// implicit conversion, reference functions_fxmap.md 1.2), but an `instance` node declares the
+// "any" mask 118772 rather than a type: its real type is the callee's result (1.1).
+ValueType dynamic_value_type(const FunctionGraph& f, const std::vector<FunctionDef>* functions,
+                             const std::string& where, const std::string& name) {
+  if (f.root < 0 || f.root >= int(f.nodes.size()))
+    reject("cannot bind", where + ": the dynamic value of parameter '" + name + "' has no root");
+  if (f.nodes[f.root].op != "instance") return f.nodes[f.root].type;
+  try {
+    return typecheck_function(f, functions).types.at(f.root);
+  } catch (const UserError& e) {
+    reject("cannot bind", where + ": the dynamic value of parameter '" + name +
+                              "' does not type-check: " + e.diagnostic().message);
+  }
+}
+
+// The instance's value inputs ("#name") that spliced dynamic values read, as named on the node
+// that receives them: a name its own value inputs already use gets a new one.
+struct ValueInputNames {
+  std::map<std::string, std::string> rename;  // instance's name -> node's, where they differ
+  std::map<std::string, std::string> read;    // node's name -> instance's, filled by binding
+};
+
+// `functions`: the package functions the instance's dynamic values may call. `value_inputs`:
+// how the spliced dynamic values' reads of the instance's value inputs are named (null: such
+// a read is rejected).
 FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string, Binding>& b,
-                            const std::string& where, const StringParamFn& string_param = {}) {
+                            const std::string& where, const StringParamFn& string_param = {},
+                            const std::vector<FunctionDef>* functions = nullptr,
+                            ValueInputNames* value_inputs = nullptr) {
   std::set<std::string> set_names;
   for (const FnNode& n : fn.nodes)
     if (n.op == "set")
@@ -149,16 +178,33 @@ FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string,
                                 "' does not convert to the type read (" +
                                 std::string(type_name(r.nodes[k].type)) + ")");
     const FunctionGraph& f = *it->second.function;
-    if (f.root < 0 || f.root >= int(f.nodes.size()) || f.nodes[f.root].type != r.nodes[k].type)
-      reject("cannot bind", where + ": the dynamic value of parameter '" + *name +
-                                "' has another type than the read");
-    for (const FnNode& n : f.nodes)
-      if (const std::string* inner = get_name(n); inner && !inner->empty() && (*inner)[0] == '$')
+    const ValueType vt = dynamic_value_type(f, functions, where, *name);
+    if (vt != r.nodes[k].type)
+      reject("cannot bind", where + ": the dynamic value of parameter '" + *name + "' is " +
+                                std::string(type_name(vt)) + ", the read is " +
+                                std::string(type_name(r.nodes[k].type)) +
+                                " (function graphs do not convert)");
+    for (const FnNode& n : f.nodes) {
+      const std::string* inner = get_name(n);
+      if (!inner || inner->empty()) continue;
+      if ((*inner)[0] == '$')
         reject("cannot bind", where + ": the dynamic value of parameter '" + *name +
                                   "' reads built-in " + *inner + " of the instance node");
+      if ((*inner)[0] == '#' && !value_inputs)
+        reject("cannot bind", where + ": the dynamic value of parameter '" + *name +
+                                  "' reads value input " + *inner + " of the instance node");
+    }
     int offset = int(r.nodes.size());
     for (FnNode n : f.nodes) {
       for (auto& [slot, src] : n.inputs) src += offset;
+      // A value input of the instance node: the node receiving the value gets that input.
+      if (const std::string* inner = get_name(n); inner && !inner->empty() && (*inner)[0] == '#') {
+        const std::string from = *inner;
+        auto rn = value_inputs->rename.find(from);
+        const std::string to = rn == value_inputs->rename.end() ? from : rn->second;
+        n.data[n.op] = to;
+        value_inputs->read[to] = from;
+      }
       r.nodes.push_back(std::move(n));
     }
     int new_src = f.root + offset;
@@ -172,27 +218,98 @@ FunctionGraph bind_function(const FunctionGraph& fn, const std::map<std::string,
   return r;
 }
 
-// Checks that the instance's effective base parameters are the defaults: then the inlined
-// nodes inherit from the parent graph exactly as they inherited from the instance.
-void check_instance_base_params(const Node& inst, const Graph& sub, const Catalog& cat,
-                                const std::string& where) {
+// Gives the inlined nodes `out` of instance `inst` (of `sub`) what they inherited from the
+// instance, expressed against the parent graph (Designer's inheritance, reference
+// atomic_nodes.md 1.1; the engine resolves the same rules):
+// - outputsize: a node relative to the parent (or relative to an input it does not have) took
+//   the instance's size; it becomes the instance's size plus its offset: absolute when the
+//   instance is absolute, relative to the parent with the offsets added when it is relative.
+//   Absolute nodes and nodes relative to a connected input are unchanged.
+// - randomseed: offsets add the same way; an absolute instance seed makes them absolute.
+// - format, tiling, pixelratio: a relative value is the parent's; an absolute instance value
+//   becomes the absolute value of every node that did not set its own.
+// The instance's parameter is its own, else the sub-graph's base parameter (the default of its
+// instances). What cannot be said against the parent is rejected.
+void inherit_instance_base_params(const Node& inst, const Graph& sub, const Catalog& cat,
+                                  const std::string& where, std::vector<Node>& out) {
+  const NodeDef* inst_def = node_def(inst, cat);
+  bool inst_has_input = false;
+  for (const auto& [slot, c] : inst.inputs)
+    if (!is_value_slot(slot)) inst_has_input = true;
   for (const ParamDef& c : cat.common_params()) {
+    // Round-trip only, no effect on the image (see catalog/common.yaml).
+    if (c.name == "quality" || c.name == "pixelsize") continue;
     const Param* p = nullptr;
     if (auto it = inst.params.find(c.name); it != inst.params.end())
       p = &it->second;
     else if (auto jt = sub.base_params.find(c.name); jt != sub.base_params.end())
       p = &jt->second;
-    // Round-trip only, no effect on the image (see catalog/common.yaml).
-    if (!p || c.name == "quality" || c.name == "pixelsize") continue;
-    Inherit inh = p->inherit ? *p->inherit : c.default_inherit;
-    bool same_inherit = inh == c.default_inherit;
-    // A relative format/tiling/pixelratio ignores its stored value; a relative size or seed
-    // does not (it is an offset).
-    bool value_matters = inh == Inherit::Absolute || !c.inheritable || c.name == "outputsize" ||
-                         c.name == "randomseed";
-    if (p->function || !same_inherit || (value_matters && !(p->value == c.default_value)))
-      reject("cannot bind", where + ": base parameter '" + c.name +
-                                "' is not the default; the inlined nodes would not inherit it");
+    if (!p) continue;
+    auto cannot = [&](const std::string& why) {
+      reject("cannot bind", where + ": base parameter '" + c.name + "' " + why);
+    };
+    if (p->function) cannot("is a function; the inlined nodes cannot inherit it");
+    const ParamDef* ipd = inst_def ? inst_def->find_param(c.name) : nullptr;
+    Inherit inh = p->inherit ? *p->inherit : ipd ? ipd->default_inherit : c.default_inherit;
+    const bool is_size = c.name == "outputsize", is_seed = c.name == "randomseed";
+    if (is_size && inh == Inherit::RelativeToInput) {
+      if (inst_has_input) {
+        // The instance's size is its input's, which inlined nodes without that input cannot
+        // refer to. At offset 0 they take the parent's size instead, equal unless the input's
+        // size differs from the parent's (an approximation kept from before).
+        if (auto* v = std::get_if<Int2>(&p->value); v && *v == Int2{0, 0}) continue;
+        cannot(
+            "is relative to the instance's input with an offset; the inlined nodes cannot "
+            "inherit it");
+      }
+      inh = Inherit::RelativeToParent;  // no input: relative to the parent, as the engine does
+    }
+    // An identity: nothing to change.
+    if (inh != Inherit::Absolute) {
+      if (!is_size && !is_seed) continue;
+      if (is_size && std::get_if<Int2>(&p->value) && std::get<Int2>(p->value) == Int2{0, 0})
+        continue;
+      if (is_seed && std::get_if<int32_t>(&p->value) && std::get<int32_t>(p->value) == 0) continue;
+    }
+    if (is_size ? !std::holds_alternative<Int2>(p->value)
+                : !std::holds_alternative<int32_t>(p->value))
+      cannot("has a value of the wrong type");
+    for (Node& m : out) {
+      const NodeDef* d = node_def(m, cat);
+      const ParamDef* pd = d ? d->find_param(c.name) : nullptr;
+      if (!pd)
+        reject("cannot bind", where + ": node " + m.id + " has no base parameter '" + c.name +
+                                  "' to inherit the instance's");
+      auto it = m.params.find(c.name);
+      Param q;
+      if (it != m.params.end())
+        q = it->second;
+      else
+        q.value = pd->default_value;
+      if (q.function)
+        reject("cannot bind", where + ": node " + m.id + ": base parameter '" + c.name +
+                                  "' is a function; it cannot inherit the instance's");
+      Inherit mi = q.inherit ? *q.inherit : pd->default_inherit;
+      bool connected = false;
+      for (const PortDef& in : d->inputs)
+        if (m.inputs.count(in.name)) connected = true;
+      if (mi == Inherit::Absolute) continue;
+      if (is_size && mi == Inherit::RelativeToInput && connected) continue;
+      if (is_size) {
+        auto* b = std::get_if<Int2>(&q.value);
+        if (!b) reject("cannot bind", where + ": node " + m.id + ": outputsize is not an int2");
+        Int2 a = std::get<Int2>(p->value);
+        q.value = Int2{a[0] + (*b)[0], a[1] + (*b)[1]};
+      } else if (is_seed) {
+        auto* b = std::get_if<int32_t>(&q.value);
+        if (!b) reject("cannot bind", where + ": node " + m.id + ": randomseed is not an int");
+        q.value = std::get<int32_t>(p->value) + *b;
+      } else {
+        q.value = p->value;
+      }
+      q.inherit = inh == Inherit::Absolute ? Inherit::Absolute : Inherit::RelativeToParent;
+      m.params[c.name] = std::move(q);
+    }
   }
 }
 
@@ -255,7 +372,7 @@ class Prep {
               reject("cannot bind", "node " + inst.id + ": graph '" + sub->name +
                                         "' calls functions of another package");
           });
-      std::vector<Node> spliced = splice(g, inst, copy);
+      std::vector<Node> spliced = splice(g, inst, copy, &ctx.package->functions);
       g.nodes.erase(g.nodes.begin() + i);
       g.nodes.insert(g.nodes.begin() + i, spliced.begin(), spliced.end());
       i += spliced.size();
@@ -273,9 +390,10 @@ class Prep {
   const PrepPackage& root_;
 
   // The nodes replacing instance `inst` of `sub` in `g`; rewires g's references to `inst`.
-  std::vector<Node> splice(Graph& g, const Node& inst, const Graph& sub) {
+  // `parent_functions`: the functions of g's package (what inst's dynamic values may call).
+  std::vector<Node> splice(Graph& g, const Node& inst, const Graph& sub,
+                           const std::vector<FunctionDef>* parent_functions) {
     std::string where = "node " + inst.id + " (graph '" + sub.name + "')";
-    check_instance_base_params(inst, sub, cat_, where);
 
     // Exposed parameters: the instance's value, else the sub-graph's default.
     std::map<std::string, Binding> bind;
@@ -302,6 +420,42 @@ class Prep {
       gp.doc = "Value of parameter '" + name + "' of inlined sub-graph instance " + inst.id;
       g.params.push_back(std::move(gp));
       return string_ids[name] = id;
+    };
+
+    // Names for the instance's value inputs on node m: their own, unless m has a value input
+    // of that name (then "#<instance>__<name>").
+    auto value_input_names = [&](const Node& m) {
+      ValueInputNames names;
+      std::set<std::string> of_inst;
+      for (const auto& [v, t] : inst.value_inputs) of_inst.insert(v);
+      for (const auto& [v, c] : inst.inputs)
+        if (is_value_slot(v)) of_inst.insert(v);
+      auto taken = [&](const std::string& v) {
+        return m.inputs.count(v) || m.value_inputs.count(v) || of_inst.count(v);
+      };
+      for (const std::string& v : of_inst) {
+        if (!m.inputs.count(v) && !m.value_inputs.count(v)) continue;
+        std::string to = "#" + inst.id + "__" + v.substr(1);
+        for (int k = 2; taken(to); ++k)
+          to = "#" + inst.id + "__" + v.substr(1) + "_" + std::to_string(k);
+        names.rename[v] = to;
+      }
+      return names;
+    };
+    // The instance's value inputs that spliced dynamic values read move to node m, which now
+    // computes those values (an unconnected one stays declared and unconnected).
+    auto take_value_inputs = [&](Node& m, const std::string& sub_id,
+                                 const std::map<std::string, std::string>& reads) {
+      for (const auto& [to, from] : reads) {
+        // value_input_names made the names unique on m.
+        MM_INTERNAL_ASSERT(!m.inputs.count(to) && !m.value_inputs.count(to));
+        if (auto it = inst.inputs.find(from); it != inst.inputs.end()) m.inputs[to] = it->second;
+        if (auto it = inst.value_inputs.find(from); it != inst.value_inputs.end())
+          m.value_inputs[to] = it->second;
+        else if (!m.inputs.count(to))
+          reject("cannot bind", where + ", node " + sub_id + ": the instance has no value input " +
+                                    from + " that its dynamic values read");
+      }
     };
 
     std::set<std::string> used;
@@ -360,6 +514,11 @@ class Prep {
         fp.value = std::string();
         if (b->second.function) {
           fp.function = b->second.function;
+          std::map<std::string, std::string> reads;  // a new node: no name to avoid
+          for (const FnNode& fnode : fp.function->nodes)
+            if (const std::string* v = get_name(fnode); v && !v->empty() && (*v)[0] == '#')
+              reads[*v] = *v;
+          take_value_inputs(vp, n.id, reads);
         } else {
           auto cv = convert_value(b->second.value, gp->type);
           const std::string_view op = const_opcode(gp->type);
@@ -396,19 +555,23 @@ class Prep {
         continue;
       }
       for (auto& [slot, c] : m.inputs) c = map_conn(c);
+      ValueInputNames value_reads = value_input_names(m);
       for (auto& [name, p] : m.params)
         if (p.function)
-          p.function = std::make_shared<const FunctionGraph>(bind_function(
-              *p.function, bind, where + ", node " + n.id + ", " + name, string_param));
+          p.function = std::make_shared<const FunctionGraph>(
+              bind_function(*p.function, bind, where + ", node " + n.id + ", " + name, string_param,
+                            parent_functions, &value_reads));
       if (m.fxmap) {
         auto fx = std::make_shared<FxMap>(*m.fxmap);
         for (auto& fxn : fx->nodes)
           for (auto& [name, fn] : fxn.dynamic)
             if (fn)
-              fn = std::make_shared<const FunctionGraph>(bind_function(
-                  *fn, bind, where + ", node " + n.id + ", fx-map " + name, string_param));
+              fn = std::make_shared<const FunctionGraph>(
+                  bind_function(*fn, bind, where + ", node " + n.id + ", fx-map " + name,
+                                string_param, parent_functions, &value_reads));
         m.fxmap = fx;
       }
+      take_value_inputs(m, n.id, value_reads.read);
       out.push_back(std::move(m));
     }
 
@@ -432,6 +595,7 @@ class Prep {
     for (Node& n : g.nodes)
       for (auto& [slot, c] : n.inputs)
         if (c.node == inst.id) c = output_source(c.output);
+    inherit_instance_base_params(inst, sub, cat_, where, out);
     return out;
   }
 };

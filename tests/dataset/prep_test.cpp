@@ -286,15 +286,279 @@ TEST(Prep, UnboundSubgraphInputBecomesItsDefault) {
   EXPECT_NEAR(px[2], 0.f, 1e-3f);
 }
 
-TEST(Prep, InstanceBaseParameterIsRejected) {
+TEST(Prep, InstanceSeedIsAddedToTheInlinedNodes) {
   Param k;
   k.value = 0.5f;
   Package p = mix_package(k);
   p.graphs[0].find("mix_1")->params["randomseed"].value = int32_t(7);
   auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  const Param& s = r.graph.find("mix_1__blend_1")->params.at("randomseed");
+  EXPECT_EQ(s.value, Value(int32_t(7)));
+  EXPECT_EQ(s.inherit, Inherit::RelativeToParent);
+  // An absolute instance seed makes the nodes' relative seeds absolute, offsets added.
+  p.graphs[0].find("mix_1")->params["randomseed"].inherit = Inherit::Absolute;
+  p.graphs[1].find("blend_1")->params["randomseed"].value = int32_t(2);
+  r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  const Param& a = r.graph.find("mix_1__blend_1")->params.at("randomseed");
+  EXPECT_EQ(a.value, Value(int32_t(9)));
+  EXPECT_EQ(a.inherit, Inherit::Absolute);
+}
+
+// Sub-graph "sizes": u_rel (a uniform: relative to an input it does not have, so to the
+// parent), u_abs (absolute 2^3) and a blend of them (relative to its input u_abs).
+Graph sizes_subgraph() {
+  Graph s;
+  s.name = "sizes";
+  Node rel = uniform("u_rel", {1, 0, 0, 1});
+  Node abs = uniform("u_abs", {0, 1, 0, 1});
+  abs.params["outputsize"].value = Int2{3, 3};
+  abs.params["outputsize"].inherit = Inherit::Absolute;
+  Node b;
+  b.id = "b";
+  b.type = "blend";
+  b.inputs["source"] = {"u_rel", ""};
+  b.inputs["destination"] = {"u_abs", ""};
+  s.nodes = {rel,
+             abs,
+             b,
+             output("o_rel", "", "u_rel"),
+             output("o_abs", "", "u_abs"),
+             output("o_b", "", "b")};
+  return s;
+}
+
+Package sizes_package(Param size) {
+  Package p;
+  p.identifier = "pkg";
+  p.dependencies.push_back({"?himself", "1"});
+  auto d = std::make_shared<NodeDef>();
+  d->name = "?himself/sizes";
+  d->kind = NodeKind::Library;
+  d->sbs_package = "?himself";
+  d->sbs_graph = "sizes";
+  d->label = "sizes";
+  d->category = "custom";
+  d->doc = "test";
+  for (const char* o : {"o_rel", "o_abs", "o_b"}) {
+    PortDef port;
+    port.name = o;
+    port.type = PortType::Color;
+    d->outputs.push_back(port);
+  }
+  for (const auto& c : Catalog::builtin().common_params()) d->params.push_back(c);
+  Node inst;
+  inst.id = "sizes_1";
+  inst.type = d->name;
+  inst.custom_def = d;
+  inst.params["outputsize"] = size;
+  Graph m;
+  m.name = "main";
+  m.nodes = {inst, output("r", "baseColor", ""), output("a", "roughness", ""),
+             output("bl", "metallic", "")};
+  m.nodes[1].inputs["inputNodeOutput"] = {"sizes_1", "o_rel"};
+  m.nodes[2].inputs["inputNodeOutput"] = {"sizes_1", "o_abs"};
+  m.nodes[3].inputs["inputNodeOutput"] = {"sizes_1", "o_b"};
+  p.graphs = {m, sizes_subgraph()};
+  return p;
+}
+
+// Output widths of the three outputs of `sizes_package` at a parent of 2^4.
+std::vector<int> output_widths(const Graph& g) {
+  Engine e;
+  EvalOptions o;
+  o.size_log2 = Int2{4, 4};
+  EvalResult r = e.evaluate(g, o);
+  EXPECT_TRUE(r.ok()) << to_string(r.diagnostics);
+  std::vector<int> w;
+  for (const char* id : {"r", "a", "bl"}) w.push_back(r.image(g, id) ? r.image(g, id)->width() : 0);
+  return w;
+}
+
+TEST(Prep, RelativeInstanceSizeIsComposedWithTheInlinedNodes) {
+  Param size;
+  size.value = Int2{1, 1};
+  size.inherit = Inherit::RelativeToParent;
+  Package p = sizes_package(size);
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  const Param& rel = r.graph.find("sizes_1__u_rel")->params.at("outputsize");
+  EXPECT_EQ(rel.value, Value(Int2{1, 1}));
+  EXPECT_EQ(rel.inherit, Inherit::RelativeToParent);
+  const Param& abs = r.graph.find("sizes_1__u_abs")->params.at("outputsize");
+  EXPECT_EQ(abs.value, Value(Int2{3, 3}));
+  EXPECT_EQ(abs.inherit, Inherit::Absolute);
+  EXPECT_FALSE(r.graph.find("sizes_1__b")->params.count("outputsize"));
+  // Parent 16 px: the instance is 32 px; u_abs stays 8 px and the blend follows its input.
+  EXPECT_EQ(output_widths(r.graph), (std::vector<int>{32, 8, 8}));
+}
+
+TEST(Prep, AbsoluteInstanceSizeMakesRelativeNodesAbsolute) {
+  Param size;
+  size.value = Int2{6, 6};
+  size.inherit = Inherit::Absolute;
+  Package p = sizes_package(size);
+  p.graphs[1].find("u_rel")->params["outputsize"].value = Int2{-1, -1};
+  p.graphs[1].find("u_rel")->params["outputsize"].inherit = Inherit::RelativeToParent;
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  const Param& rel = r.graph.find("sizes_1__u_rel")->params.at("outputsize");
+  EXPECT_EQ(rel.value, Value(Int2{5, 5}));
+  EXPECT_EQ(rel.inherit, Inherit::Absolute);
+  EXPECT_EQ(output_widths(r.graph), (std::vector<int>{32, 8, 8}));
+}
+
+TEST(Prep, SubgraphBaseParameterIsTheInstanceDefault) {
+  // Unset on the instance, the sub-graph's own base parameter applies (here absolute float32).
+  Param size;
+  size.value = Int2{0, 0};
+  size.inherit = Inherit::RelativeToParent;
+  Package p = sizes_package(size);
+  p.graphs[1].base_params["format"].value = int32_t(3);
+  p.graphs[1].base_params["format"].inherit = Inherit::Absolute;
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  for (const char* id : {"sizes_1__u_rel", "sizes_1__u_abs", "sizes_1__b"}) {
+    const Param& f = r.graph.find(id)->params.at("format");
+    EXPECT_EQ(f.value, Value(int32_t(3))) << id;
+    EXPECT_EQ(f.inherit, Inherit::Absolute) << id;
+  }
+  // A node with its own absolute format keeps it.
+  p.graphs[1].find("u_abs")->params["format"].value = int32_t(1);
+  p.graphs[1].find("u_abs")->params["format"].inherit = Inherit::Absolute;
+  r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  EXPECT_EQ(r.graph.find("sizes_1__u_abs")->params.at("format").value, Value(int32_t(1)));
+}
+
+TEST(Prep, InstanceSizeRelativeToItsInputWithAnOffsetIsRejected) {
+  // The instance's size would be its input's size plus one: inlined nodes without that input
+  // cannot say so.
+  Param k;
+  k.value = 0.5f;
+  Package p = mix_package(k);
+  p.graphs[0].find("mix_1")->params["outputsize"].value = Int2{1, 1};
+  p.graphs[0].find("mix_1")->params["outputsize"].inherit = Inherit::RelativeToInput;
+  auto r = prep(p, p.graphs[0]);
   EXPECT_FALSE(r.kept);
   EXPECT_EQ(r.category, "cannot bind");
-  EXPECT_NE(r.reason.find("randomseed"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("base parameter 'outputsize' is relative to the instance's input"),
+            std::string::npos)
+      << r.reason;
+  // A dynamic base parameter cannot be inherited either.
+  p = mix_package(k);
+  p.graphs[0].find("mix_1")->params["randomseed"].function = fn("3");
+  r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_NE(r.reason.find("base parameter 'randomseed' is a function"), std::string::npos)
+      << r.reason;
+}
+
+// The bool `t` of "mix" selects fg (true) or bg: opacity = ifelse(t, 1, 0).
+Package toggle_package(std::shared_ptr<const FunctionGraph> t, Float4 compared) {
+  Package p = mix_package(std::nullopt);
+  Graph& sub = p.graphs[1];
+  GraphParam tp;
+  tp.id = "t";
+  tp.type = ValueType::Bool;
+  tp.default_value = false;
+  sub.params.push_back(tp);
+  sub.find("blend_1")->params["opacitymult"].function = fn("ifelse(get_bool('t'), 1.0, 0.0)");
+  Node& inst = p.graphs[0].nodes[2];
+  inst.params["t"].value = false;
+  inst.params["t"].function = std::move(t);
+  // A value processor of the parent feeds the instance's value input "#v".
+  Node vp;
+  vp.id = "val";
+  vp.type = "valueprocessor";
+  vp.params["function"].value = std::string();
+  FunctionGraph c;
+  FnNode k;
+  k.op = "const_float4";
+  k.type = ValueType::Float4;
+  k.data["const_float4"] = compared;
+  c.nodes = {k};
+  c.root = 0;
+  vp.params["function"].function = std::make_shared<const FunctionGraph>(c);
+  inst.inputs["#v"] = {"val", ""};
+  inst.value_inputs["#v"] = ValueType::Float4;
+  p.graphs[0].nodes.insert(p.graphs[0].nodes.begin(), vp);
+  return p;
+}
+
+// Equality_Float4(#v, 0) of the function library, through an `instance` node that declares the
+// "any" type mask as .sbs files do.
+std::shared_ptr<const FunctionGraph> equality_instance() {
+  FunctionGraph f = parse_function(
+      "instance:float(A=get_float4('#v'), B=[0.0, 0.0, 0.0, 0.0]; "
+      "'pkg:///Functions/Math/Equality_Float4?dependency=1')");
+  f.nodes[f.root].data["#type"] = int32_t(118772);
+  return std::make_shared<const FunctionGraph>(std::move(f));
+}
+
+TEST(Prep, DynamicValueThroughAnInstanceTakesTheCalleeType) {
+  // The instance node's declared type is a mask; Equality_Float4 returns a bool, the type of
+  // the get_bool it replaces. Its value input "#v" moves to the inlined blend.
+  for (bool equal : {true, false}) {
+    Package p =
+        toggle_package(equality_instance(), equal ? Float4{0, 0, 0, 0} : Float4{1, 0, 0, 0});
+    auto r = prep(p, p.graphs[0]);
+    ASSERT_TRUE(r.kept) << r.reason;
+    const Node* b = r.graph.find("mix_1__blend_1");
+    ASSERT_NE(b, nullptr);
+    EXPECT_EQ(b->inputs.at("#v"), (Connection{"val", ""}));
+    EXPECT_EQ(b->value_inputs.at("#v"), ValueType::Float4);
+    Float4 px = render_pixel(r.graph, "basecolor");
+    EXPECT_NEAR(px[0], equal ? 1.f : 0.f, 1e-3f) << equal;  // fg red when #v == 0
+    EXPECT_NEAR(px[2], equal ? 0.f : 1.f, 1e-3f) << equal;
+  }
+}
+
+TEST(Prep, InstanceValueInputOfTheNodesOwnNameIsRenamed) {
+  // The inlined blend has a value input "#v" of its own (from a value processor of the
+  // sub-graph, read by its opacity): the instance's "#v" arrives as "#mix_1__v".
+  Package p = toggle_package(equality_instance(), Float4{0, 0, 0, 0});
+  Graph& sub = p.graphs[1];
+  Node inner;
+  inner.id = "inner";
+  inner.type = "valueprocessor";
+  inner.params["function"].value = std::string();
+  inner.params["function"].function = fn("0.5");
+  sub.nodes.insert(sub.nodes.begin(), inner);
+  Node* b = sub.find("blend_1");
+  b->inputs["#v"] = {"inner", ""};
+  b->value_inputs["#v"] = ValueType::Float;
+  b->params["opacitymult"].function = fn("ifelse(get_bool('t'), get_float1('#v'), 0.0)");
+  auto r = prep(p, p.graphs[0]);
+  ASSERT_TRUE(r.kept) << r.reason;
+  const Node* m = r.graph.find("mix_1__blend_1");
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->inputs.at("#v"), (Connection{"mix_1__inner", ""}));
+  EXPECT_EQ(m->inputs.at("#mix_1__v"), (Connection{"val", ""}));
+  EXPECT_EQ(m->value_inputs.at("#mix_1__v"), ValueType::Float4);
+  Float4 px = render_pixel(r.graph, "basecolor");  // #v == 0: opacity 0.5 from the inner value
+  EXPECT_NEAR(px[0], 0.5f, 1e-3f);
+  EXPECT_NEAR(px[2], 0.5f, 1e-3f);
+}
+
+TEST(Prep, DynamicValueOfAnotherTypeIsRejected) {
+  // Function graphs do not convert: a float bound to a bool read is an error naming both.
+  Package p = toggle_package(fn("get_float1('x')"), Float4{0, 0, 0, 0});
+  auto r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_EQ(r.category, "cannot bind");
+  EXPECT_NE(r.reason.find("parameter 't' is float, the read is bool"), std::string::npos)
+      << r.reason;
+  // An instance calling a function with another result type is rejected the same way.
+  FunctionGraph f = parse_function(
+      "instance:float(x=get_float1('x'); 'pkg:///Functions/Math/oneminus?dependency=1')");
+  f.nodes[f.root].data["#type"] = int32_t(118772);
+  p = toggle_package(std::make_shared<const FunctionGraph>(f), Float4{0, 0, 0, 0});
+  r = prep(p, p.graphs[0]);
+  EXPECT_FALSE(r.kept);
+  EXPECT_NE(r.reason.find("parameter 't' is float, the read is bool"), std::string::npos)
+      << r.reason;
 }
 
 TEST(Prep, DropsUnconnectedOutputs) {
