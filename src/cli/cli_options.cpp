@@ -188,8 +188,9 @@ const std::vector<CliOption>& build_table() {
       {{"--package-path"},
        "DIR",
        "a folder searched (recursively) for the source X.sbs of a dependency on X.sbsar or on a "
-       "missing X.sbs (exact file name; two matches are an error); repeatable",
-       {"prep", "coverage"},
+       "missing X.sbs (exact file name; two matches are an error), where dependency paths may "
+       "lead; repeatable",
+       {"prep", "coverage", "convert", "info", "render"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --package-path: empty path");
          o.package_paths.push_back(v);

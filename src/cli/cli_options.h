@@ -49,7 +49,7 @@ struct CliOptions {
   // diff
   DiffThresholds diff;
 
-  // prep, coverage
+  // prep, coverage, convert, info, render
   std::vector<std::string> package_paths;  // --package-path DIR, repeatable
 
   // train

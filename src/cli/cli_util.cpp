@@ -2,11 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 
 #include "compact/compact.h"
 #include "core/file_util.h"
+#include "dataset/package_set.h"
+#include "dataset/prep.h"
 #include "graph/validate.h"
 #include "io/image_io.h"
 #include "io/safe_path.h"
@@ -46,15 +49,24 @@ namespace {
 }
 }  // namespace
 
-LoadedGraph load_package(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  LoadedGraph out;
+namespace {
+bool is_sbs_path(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".sbs";
+}
+}  // namespace
+
+LoadedGraph load_package(const std::filesystem::path& path,
+                         const std::vector<std::string>& package_paths) {
+  const std::string file = path.string();
+  LoadedGraph out;
   try {
-    if (ext == ".sbs")
-      out.package = read_sbs_file(path);
-    else
+    if (is_sbs_path(path)) {
+      SbsReadOptions ro;
+      for (const auto& d : package_paths) ro.search_paths.emplace_back(d);
+      out.package = read_sbs_file(path, ro);
+    } else
       out.package = read_compact_package(read_file(path), Catalog::builtin(), file);
   } catch (const UserError& e) {
     rethrow_with(e, file);
@@ -76,10 +88,53 @@ int log2_ceil(int n) {
   return k;
 }
 
-LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name) {
-  LoadedGraph out = load_package(path);
+LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name,
+                       const std::vector<std::string>& package_paths) {
+  LoadedGraph out = load_package(path, package_paths);
   pick_graph(out, name, path.string());
   return out;
+}
+
+void inline_local_sub_graphs(LoadedGraph& loaded, const std::filesystem::path& path,
+                             const std::vector<std::string>& package_paths,
+                             const std::string& only) {
+  if (!is_sbs_path(path)) return;
+  auto local = [](const Node& n) {
+    if (!n.custom_def || n.custom_def->kind != NodeKind::Library) return false;
+    const std::string& p = n.custom_def->sbs_package;
+    return p == "?himself" || p.find("://") == std::string::npos;
+  };
+  auto wanted = [&](const Graph& g) {
+    return (only.empty() || g.name == only) && std::any_of(g.nodes.begin(), g.nodes.end(), local);
+  };
+  const bool any = std::any_of(loaded.package.graphs.begin(), loaded.package.graphs.end(), wanted);
+  if (!any) return;
+  std::vector<std::filesystem::path> dirs(package_paths.begin(), package_paths.end());
+  PackageSet set({path}, dirs);
+  std::string err;
+  const PrepPackage* pp = set.load(path, err);
+  if (!pp) fail_file(path.string(), err);
+  PrepGraphOptions io;
+  io.foreign_functions = true;  // evaluated with the inlined packages' functions
+  io.max_nodes = 512;           // as coverage: nested utility graphs multiply
+  std::vector<Graph> graphs;
+  for (const Graph& g : pp->package->graphs) {
+    if (!wanted(g)) {
+      graphs.push_back(g);
+      continue;
+    }
+    PrepGraphResult r = inline_sub_graphs(*pp, g, set.loader(), io);
+    if (!r.kept) {
+      Diagnostic d;
+      d.file = path.string();
+      d.graph = g.name;
+      d.message = r.category + ": " + r.reason;
+      throw UserError(d);
+    }
+    graphs.push_back(std::move(r.graph));
+  }
+  loaded.package.graphs = std::move(graphs);
+  loaded.package.functions = set.functions_with_dependencies(*pp);
 }
 
 void pick_graph(LoadedGraph& out, const std::string& name, const std::string& file) {

@@ -3,6 +3,7 @@
 // graph file, progress on terminals.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/diagnostic.h"
 #include "engine/engine.h"
@@ -24,10 +25,21 @@ struct LoadedGraph {
 };
 
 // Reads a CompactSBS file (or a Substance .sbs package, by extension) and picks graph `name`
-// (empty: the only graph). Throws UserError naming the file.
-LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name = {});
+// (empty: the only graph). Throws UserError naming the file. `package_paths` (--package-path)
+// are search paths of the .sbs reader: dependency and resource paths may lead there.
+LoadedGraph load_graph(const std::filesystem::path& path, const std::string& name = {},
+                       const std::vector<std::string>& package_paths = {});
 // Reads the whole file (index 0; no check of how many graphs it holds).
-LoadedGraph load_package(const std::filesystem::path& path);
+LoadedGraph load_package(const std::filesystem::path& path,
+                         const std::vector<std::string>& package_paths = {});
+// Inlines the local sub-graph instances of every graph of an .sbs package `loaded` read from
+// `path` (the package's own graphs, local .sbs files and, through `package_paths`, the source
+// X.sbs of a dependency on X.sbsar), as prep and coverage do; the functions of the packages
+// inlined join the package's. Nothing happens for a CompactSBS file. `only`: that graph only
+// (empty: all). Throws UserError naming the graph when an instance cannot be inlined.
+void inline_local_sub_graphs(LoadedGraph& loaded, const std::filesystem::path& path,
+                             const std::vector<std::string>& package_paths,
+                             const std::string& only = {});
 // Selects graph `name` (empty: the only graph) in `loaded`; throws UserError naming `file`.
 void pick_graph(LoadedGraph& loaded, const std::string& name, const std::string& file);
 

@@ -28,7 +28,9 @@ int run_convert(const CliOptions& o) {
   Format fin = format_of(in), fout = format_of(out);
   Package pkg;
   if (fin == Format::Sbs) {
-    pkg = read_sbs_file(in);
+    SbsReadOptions ro;  // dependency paths may lead into the package path
+    for (const auto& d : o.package_paths) ro.search_paths.emplace_back(d);
+    pkg = read_sbs_file(in, ro);
   } else {
     pkg = read_compact_package(read_file(in), Catalog::builtin(), in);
   }
@@ -61,10 +63,11 @@ Subcommand make_convert() {
   Subcommand c;
   c.name = "convert";
   c.summary = "convert between .sbs and CompactSBS (.yaml)";
-  c.usage = "IN OUT [--graph NAME]";
+  c.usage = "IN OUT [--graph NAME] [--package-path DIR]...";
   c.details =
       "The direction follows the extensions (.sbs, .yaml); .sbs to .sbs rewrites a package in "
-      "the current format. Without --graph the whole package is converted.";
+      "the current format. Without --graph the whole package is converted. An .sbs whose "
+      "dependency paths leave its folder reads when they lead under a --package-path folder.";
   c.example = "multimat convert material.sbs material.yaml";
   c.run = run_convert;
   return c;

@@ -24,7 +24,9 @@ int run_info(const CliOptions& o) {
     d.message = "no such file";
     throw UserError(d);
   }
-  SbsFileInfo info = sbs_file_info(in);
+  std::vector<std::filesystem::path> dirs(o.package_paths.begin(), o.package_paths.end());
+  const PackageSearchPath search(dirs);
+  SbsFileInfo info = sbs_file_info(in, {}, &search);
   std::fputs(format_sbs_info(info).c_str(), stdout);
   return info.read_ok ? kExitOk : kExitBadInput;
 }
@@ -33,11 +35,13 @@ Subcommand make_info() {
   Subcommand c;
   c.name = "info";
   c.summary = "summarize an .sbs package, or write the coverage table of a folder of packages";
-  c.usage = "FILE.sbs | DIR";
+  c.usage = "FILE.sbs [--package-path DIR]... | DIR";
   c.details =
       "For a file: graphs, node counts by kind, dependencies, node types not in the catalog and "
       "whether each graph round-trips through the .sbs writer; exit status 1 when the file does "
-      "not read with the default options. For a folder: a Markdown table of every .sbs in it.";
+      "not read with the default options. With --package-path, dependency paths may lead into "
+      "DIR and each local dependency is shown with the file it resolves to. For a folder: a "
+      "Markdown table of every .sbs in it.";
   c.example = "multimat info ../shared/corpus/sbs > docs/sbs_corpus.md";
   c.run = run_info;
   return c;

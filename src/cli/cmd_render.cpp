@@ -70,7 +70,9 @@ int run_render(const CliOptions& o) {
   const std::string graph_file = graph_path.string();
 
   // A package with several graphs and no --graph: every graph into DIR/<graph name>/.
-  cli::LoadedGraph loaded = cli::load_package(graph_path);
+  cli::LoadedGraph loaded = cli::load_package(graph_path, o.package_paths);
+  // An .sbs's own sub-graphs (and those the package path resolves) execute inlined.
+  cli::inline_local_sub_graphs(loaded, graph_path, o.package_paths, o.graph);
   if (o.graph.empty() && loaded.package.graphs.size() > 1) {
     const RenderCliSettings settings{o.render_scene, o.render_size, o.env, o.normal_format,
                                      o.previews};
@@ -202,13 +204,14 @@ Subcommand make_render() {
   c.usage =
       "GRAPH -o DIR [--graph NAME] [--size N] [--seed N] [--input NAME=FILE]... [--format "
       "png8|png16|exr] [--render plane|sphere|none] [--render-size N] [--env FILE.exr] "
-      "[--normal-format directx|opengl] [--previews DIR]";
+      "[--normal-format directx|opengl] [--previews DIR] [--package-path DIR]...";
   c.details =
       "Writes one file per graph output: basecolor, normal, roughness, metallic, height (by "
       "usage),\nothers by identifier. A package of several graphs without --graph renders each "
       "graph into\nDIR/<graph name>/. Files are written only when the whole graph evaluated; "
       "each is written\natomically. Bitmap paths in the graph resolve relative to its folder and "
-      "may not leave it.";
+      "may not leave it.\nAn .sbs package's sub-graph instances of its own graphs and of local "
+      ".sbs files are inlined;\nwith --package-path, also those of dependencies found there.";
   c.example = "multimat render examples/brick_wall.yaml --size 1024 --seed 3 -o out/";
   c.run = run_render;
   return c;

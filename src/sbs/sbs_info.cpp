@@ -90,12 +90,15 @@ size_t simple_token_count(std::string_view text) {
   return n;
 }
 
-SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& display_name) {
+SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& display_name,
+                          const PackageSearchPath* search) {
   SbsFileInfo info;
   info.file = display_name.empty() ? file.string() : display_name;
   Package pkg;
   try {
-    pkg = read_sbs_file(file);
+    SbsReadOptions strict;
+    if (search) strict.search_paths = search->dirs();
+    pkg = read_sbs_file(file, strict);
     info.read_ok = true;
   } catch (const UserError& e) {
     info.strict_error = e.diagnostic().to_string();
@@ -123,7 +126,15 @@ SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& 
   } catch (const UserError&) {
     // Read a moment ago; sizes stay 0 if the file vanished since.
   }
-  for (const auto& d : pkg.dependencies) info.dependencies.push_back(d.path);
+  for (const auto& d : pkg.dependencies) {
+    info.dependencies.push_back(d.path);
+    if (!search || search->empty() || d.path == "?himself" ||
+        d.path.find("://") != std::string::npos)
+      continue;
+    std::string err;
+    std::filesystem::path r = search->resolve(file.parent_path(), d.path, err);
+    info.resolved.emplace_back(d.path, r.empty() ? "not found: " + err : r.string());
+  }
   info.functions = static_cast<int>(pkg.functions.size());
   info.resources = static_cast<int>(pkg.resources.size());
   std::string rt_error;
@@ -176,6 +187,7 @@ std::string format_sbs_info(const SbsFileInfo& info) {
   if (!info.read_ok) os << "  (read with paths allowed to leave the package folder)\n";
   os << "  dependencies (" << info.dependencies.size() << "):";
   for (const auto& d : info.dependencies) os << " " << d;
+  for (const auto& [d, r] : info.resolved) os << "\n    " << d << " -> " << r;
   os << "\n  functions: " << info.functions << ", resources: " << info.resources << "\n";
   for (const auto& g : info.graphs) {
     os << "  graph " << g.name << ": " << g.nodes << " nodes (";

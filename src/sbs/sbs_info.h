@@ -7,9 +7,11 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "graph/graph.h"
+#include "sbs/sbs_package_path.h"
 
 namespace mm {
 
@@ -35,6 +37,9 @@ struct SbsFileInfo {
   std::string strict_error;   // the precise reason when !read_ok
   bool read_relaxed = false;  // read when paths may leave the package folder
   std::vector<std::string> dependencies;
+  // With a package search path: per local dependency (not sbs://, not ?himself), the file it
+  // resolves to, or why it does not ("not found: ...").
+  std::vector<std::pair<std::string, std::string>> resolved;
   int functions = 0, resources = 0;
   size_t sbs_bytes = 0, sbs_tokens = 0;  // of the package's XML as read
   std::vector<SbsGraphInfo> graphs;
@@ -45,8 +50,10 @@ struct SbsFileInfo {
 size_t simple_token_count(std::string_view text);
 
 // Reads one file (strictly, then with paths allowed to leave the folder if that was the only
-// problem) and round-trips every graph. Never throws for bad input.
-SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& display_name = {});
+// problem) and round-trips every graph. Never throws for bad input. With `search` (non-empty),
+// dependency paths may lead into its folders, and each local dependency is resolved through it.
+SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& display_name = {},
+                          const PackageSearchPath* search = nullptr);
 
 // Text summary of one file.
 std::string format_sbs_info(const SbsFileInfo& info);

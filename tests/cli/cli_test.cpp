@@ -311,6 +311,42 @@ TEST(Cli, MemoryBudget) {
   EXPECT_EQ(file_count(dir / "out"), 0u);
 }
 
+TEST(Cli, PackagePathOnConvertInfoAndRender) {
+  // CustomDefault.sbs (in Templates/) instances ../GameMaskPacker.sbs, outside its folder.
+  const fs::path root = fs::path(MM_SHARED_DIR) / "corpus/sbs/RedpathN__SDTemplate";
+  const fs::path file = root / "Templates/CustomDefault.sbs";
+  if (!fs::exists(file)) GTEST_SKIP() << "corpus not found";
+  TempDir dir("mm_cli");
+  const std::string yaml = (dir / "c.yaml").string();
+  CliRun r = run_multimat({"convert", file.string(), yaml});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "leaves the package folder"));
+  r = run_multimat({"convert", file.string(), yaml, "--package-path", root.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(yaml));
+  // info reads it strictly, and says where the dependency resolves.
+  r = run_multimat({"info", file.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  r = run_multimat({"info", file.string(), "--package-path", root.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "../GameMaskPacker.sbs -> " +
+                                  (root / "GameMaskPacker.sbs").lexically_normal().string()));
+  // render inlines what the package path resolves: TestGraph instances GBT_Debug_Map of
+  // ../../sd-utilities/dist/GBT_Debug_Utilities.sbsar, whose source .sbs is in the corpus.
+  const fs::path gbt = fs::path(MM_SHARED_DIR) / "corpus/sbs/gbtunney__gbt-substance2023";
+  const fs::path sheet = gbt / "packages/wallpaper-groups/tests/Contact_Sheet_Examples.sbs";
+  const fs::path out = dir / "out";
+  r = run_multimat({"render", sheet.string(), "--graph", "TestGraph", "--size", "32", "--render",
+                    "none", "-o", out.string(), "--package-path", gbt.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "basecolor.png"));
+  r = run_multimat({"render", sheet.string(), "--graph", "TestGraph", "--size", "32", "--render",
+                    "none", "-o", (dir / "out2").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "leaves the package folder"));
+  EXPECT_EQ(file_count(dir / "out2"), 0u);
+}
+
 TEST(Cli, Validate) {
   TempDir dir("mm_cli");
   fs::path g = dir.write("g.yaml", kBlendGraph);
