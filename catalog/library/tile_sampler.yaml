@@ -23,9 +23,12 @@ note: >-
   (XY - 1). Blending: max (over the background) or add_sub (adds (2 lum - 1) x pattern to the
   background), both times global_opacity and clamped; both are order independent, so
   reverse_rendering_order [not implemented] changes nothing here (the colour variant's alpha
-  blend honours it); the bilinear_mipmap filtering samples like bilinear [not implemented]. Units of the map displacements (UV), the size
-  mode named none, the random-quarter-turn meaning of pattern_rotation_random and the
-  parametrisation formulas are [uncertain]; the FX-map shapes are lib_common's pattern profiles.
+  blend honours it). bilinear_mipmap samples a mip pyramid of each pattern input (2x2 box means,
+  wrapping) trilinearly, at the level of the texels one output pixel spans in that tile (from its
+  size and rotation; level 0, plain bilinear, when a texel covers a pixel or more). Units of the
+  map displacements (UV), the size mode named none, the random-quarter-turn meaning of
+  pattern_rotation_random and the parametrisation formulas are [uncertain]; the FX-map shapes
+  are lib_common's pattern profiles.
   Tiles are rasterised per tile with copies one period away, so the result tiles.
 inputs:
   - {name: background_input, type: gray, doc: "Optional background image (replaces background_color)"}
@@ -58,7 +61,7 @@ params:
   - {name: pattern_input_distribution, type: enum, enum: [random, cycle, map], default: random,
      doc: "How tiles pick a pattern input: at random, cycling in tile order, or from the pattern distribution map"}
   - {name: pattern_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern inputs (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern inputs: trilinear in a mip pyramid (no aliasing of small tiles), bilinear or nearest"}
   - {name: pattern_specific, type: float, default: 0, min: 0, max: 1,
      doc: "Pattern-specific shape variation (bevel of brick, rings of waves, ...)"}
   - {name: pattern_specific_random, type: float, default: 0, min: 0, max: 1,

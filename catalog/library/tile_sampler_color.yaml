@@ -48,7 +48,7 @@ params:
   - {name: pattern_input_distribution, type: enum, enum: [random, cycle, map], default: random,
      doc: "How tiles pick a pattern input: at random, cycling in tile order, or from the pattern distribution map"}
   - {name: pattern_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern inputs (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern inputs: trilinear in a mip pyramid (no aliasing of small tiles), bilinear or nearest"}
   - {name: pattern_specific, type: float, default: 0, min: 0, max: 1,
      doc: "Pattern-specific shape variation (bevel of brick, rings of waves, ...)"}
   - {name: pattern_specific_random, type: float, default: 0, min: 0, max: 1,

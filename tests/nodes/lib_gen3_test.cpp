@@ -455,6 +455,102 @@ TEST(LibTileSamplerColor, PatternInputColourAndAlpha) {
   EXPECT_NEAR(img.at(2, 2)[0], 0.f, 1e-5);  // transparent corner shows the black background
 }
 
+// A white-noise pattern of n x n texels: the highest frequencies an image holds.
+Image noise_pattern(int n) {
+  return gray_image(n, n, [n](int x, int y) {
+    uint32_t k = static_cast<uint32_t>(y * n + x) * 2654435761u;
+    k ^= k >> 15;
+    k *= 2246822519u;
+    k ^= k >> 13;
+    return static_cast<float>(k & 0xffffu) / 65535.f;
+  });
+}
+
+// Tile Sampler at 128 px with one pattern input (of the node's size, as the engine hands it
+// over) filling n x n cells, scaled by `scale`.
+Image sampled_grid(const Image& pattern, int filtering, int n = 16, float scale = 1.f) {
+  return run_node("tile_sampler",
+                  {{"pattern", I(1)},
+                   {"x_amount", I(n)},
+                   {"y_amount", I(n)},
+                   {"scale", F(scale)},
+                   {"pattern_input_filtering", I(filtering)}},
+                  {{"pattern_input", pattern}});
+}
+
+TEST(LibTileSampler, MipmapsAverageAPatternStampedSmall) {
+  // 128 x 128 texels of noise in 8 px tiles: 16 texels per pixel. Mipmapped, every pixel reads
+  // level 4 (means of 16 x 16 texels): close to the pattern's mean everywhere. Plain bilinear
+  // picks one texel neighbourhood per pixel: the noise aliases into noise.
+  const Image noise = noise_pattern(128);
+  const double m = mean(noise);
+  const Image mip = sampled_grid(noise, 0), bil = sampled_grid(noise, 1);
+  EXPECT_NEAR(mean(mip), m, 0.01);
+  EXPECT_LT(std::sqrt(variance(mip)), 0.04);
+  EXPECT_GT(std::sqrt(variance(bil)), 0.1);
+  for (size_t i = 0; i < mip.size(); ++i) ASSERT_NEAR(mip.data()[i], m, 0.1) << i;
+  // Between two levels (5.6 px tiles: 22.9 texels per pixel, lod 4.5) and turned (the
+  // footprint keeps its length): still about the mean.
+  const Image turned = run_node("tile_sampler",
+                                {{"pattern", I(1)},
+                                 {"scale", F(0.7f)},
+                                 {"rotation", F(0.1f)},
+                                 {"pattern_input_filtering", I(0)}},
+                                {{"pattern_input", noise}});
+  double sum = 0, sum2 = 0, n = 0;
+  for (size_t i = 0; i < turned.size(); ++i) {
+    const float v = turned.data()[i];
+    if (v <= 0.f) continue;  // outside the turned tiles
+    sum += v;
+    sum2 += double(v) * v;
+    n += 1;
+  }
+  ASSERT_GT(n, 1000);
+  EXPECT_NEAR(sum / n, m, 0.02);
+  EXPECT_LT(std::sqrt(sum2 / n - (sum / n) * (sum / n)), 0.05);
+}
+
+TEST(LibTileSampler, MipmapsAgreeWithBilinearAtOneTexelPerPixel) {
+  // One tile of the 128 px pattern over the 128 px image (one texel per pixel), and magnified
+  // twice: level 0 only, which is plain bilinear. At a quarter they differ (level 2; at half
+  // size bilinear taps between 2 x 2 texels, which is level 1 anyway).
+  const Image noise = noise_pattern(128);
+  for (float scale : {1.f, 2.f})
+    EXPECT_EQ(max_abs_diff_f(sampled_grid(noise, 0, 1, scale), sampled_grid(noise, 1, 1, scale)),
+              0.f)
+        << scale;
+  EXPECT_GT(max_abs_diff_f(sampled_grid(noise, 0, 1, 0.25f), sampled_grid(noise, 1, 1, 0.25f)),
+            0.1f);
+}
+
+TEST(LibTileSamplerColor, MipmapsAverageAPatternStampedSmall) {
+  const Image g = noise_pattern(128);
+  const Image noise = color_image(
+      128, 128, [&](int x, int y, int k) { return k == 3 ? 1.f : *g.at((x + 7 * k) % 128, y); });
+  // Alpha blend of opaque tiles: the output is the sampled colour.
+  const Params p{{"pattern", I(1)},
+                 {"scale", F(1.f)},
+                 {"blending_mode", I(1)},
+                 {"color", F4(1.f, 1.f, 1.f, 1.f)}};
+  Params mp = p, bp = p;
+  mp["pattern_input_filtering"] = I(0);
+  bp["pattern_input_filtering"] = I(1);
+  const Image mip = run_node("tile_sampler_color", mp, {{"pattern_input", noise}});
+  const Image bil = run_node("tile_sampler_color", bp, {{"pattern_input", noise}});
+  // Spread of each colour channel around the pattern's mean.
+  const double m = mean(g);
+  auto spread = [&](const Image& img, int k) {
+    double s2 = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) s2 += std::pow(img.at(x, y)[k] - m, 2);
+    return std::sqrt(s2 / (img.width() * img.height()));
+  };
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(spread(mip, k), 0.04) << k;
+    EXPECT_GT(spread(bil, k), 0.1) << k;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Weaves: analytic checks.
 
