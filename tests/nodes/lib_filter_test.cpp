@@ -655,6 +655,114 @@ TEST(LibFilterSlopeBlur, OneSampleIsOneAtomicWarpStep) {
   for (int x = 8; x < 56; ++x) EXPECT_NEAR(*out.at(x, 10), (x + 2.5f) / 64.f, 1e-5) << x;
 }
 
+// Slope Blur written out step by step: each step warps the previous one by the same bilinear
+// taps (the Effect's backward differences times Intensity / Samples / 256 x N^2, wrapping), and
+// the steps combine by their mean, max or min. The same float operations as the node, so the
+// node must match it exactly however it orders its work (stored or recomputed taps, rows in
+// any order, steps fused over bands of rows).
+Image slope_blur_reference(const Image& src, const Image& effect, float intensity, int samples,
+                           int mode) {
+  const int w = src.width(), h = src.height(), nc = src.channels();
+  const float kx = static_cast<float>(intensity / samples / 256.0 * w * w);
+  const float ky = static_cast<float>(intensity / samples / 256.0 * h * h);
+  const float inv = 1.f / static_cast<float>(samples);
+  Image cur = src, acc = src, next = src;
+  for (int s = 0; s < samples; ++s) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float g = *effect.at(x, y);
+        const float fx = x + (g - *effect.at((x + w - 1) % w, y)) * kx;
+        const float fy = y + (g - *effect.at(x, (y + h - 1) % h)) * ky;
+        const float flx = std::floor(fx), fly = std::floor(fy);
+        const float tx = fx - flx, ty = fy - fly;
+        const int x0 = static_cast<int>(flx), y0 = static_cast<int>(fly);
+        const int xa = ((x0 % w) + w) % w, ya = ((y0 % h) + h) % h;
+        const int xb = (xa + 1) % w, yb = (ya + 1) % h;
+        for (int k = 0; k < nc; ++k) {
+          const float p00 = cur.at(xa, ya)[k], p10 = cur.at(xb, ya)[k];
+          const float p01 = cur.at(xa, yb)[k], p11 = cur.at(xb, yb)[k];
+          const float top = p00 + (p10 - p00) * tx;
+          const float bot = p01 + (p11 - p01) * tx;
+          const float v = top + (bot - top) * ty;
+          next.at(x, y)[k] = v;
+          float& a = acc.at(x, y)[k];
+          const float t = s == 0      ? v
+                          : mode == 5 ? std::max(a, v)
+                          : mode == 6 ? std::min(a, v)
+                                      : a + v;
+          a = s + 1 == samples && mode == 7 ? t * inv : t;
+        }
+      }
+    std::swap(cur, next);
+  }
+  return acc;
+}
+
+TEST(LibFilterSlopeBlur, EqualsTheStepByStepWarps) {
+  // Smooth and noisy Effects (taps near the pixel or anywhere), square and not, gray and colour,
+  // steps that reach across the wrap seam, every mode.
+  const Image smooth = gray_image(128, 64, [](int x, int y) {
+    return 0.5f + 0.3f * std::sin(kTau * (x / 128.f + 2 * y / 64.f)) +
+           0.15f * std::sin(kTau * (5 * x / 128.f - 3 * y / 64.f));
+  });
+  const Image noisy = gray_image(128, 64, [](int x, int y) {
+    return static_cast<float>((x * 7919 + y * 104729) % 1000) / 1000.f;
+  });
+  const Image gray = gray_image(128, 64, [](int x, int y) {
+    return 0.5f + 0.4f * std::sin(kTau * x / 32.f) * std::cos(kTau * y / 16.f);
+  });
+  const Image color = color_image(128, 64, [](int x, int y, int k) {
+    return k == 3 ? 0.5f + 0.5f * std::sin(kTau * y / 64.f)
+                  : 0.5f + 0.4f * std::sin(kTau * (x + 9 * k) / 32.f) * std::cos(kTau * y / 16.f);
+  });
+  struct Case {
+    const Image* effect;
+    float intensity;
+    int samples, mode;
+  };
+  const Case cases[] = {{&smooth, 10.f, 8, 7},  {&smooth, 3.f, 5, 5}, {&smooth, -6.f, 3, 6},
+                        {&noisy, 10.f, 8, 7},   {&noisy, 0.5f, 4, 5}, {&smooth, 2.f, 1, 7},
+                        {&smooth, 16.f, 32, 7}, {&noisy, 16.f, 2, 6}};
+  for (const Case& t : cases)
+    for (const Image* src : {&gray, &color}) {
+      const char* type = src == &gray ? "slope_blur_grayscale" : "slope_blur";
+      FRun r{type,
+             {{"Intensity", F(t.intensity)}, {"Samples", I(t.samples)}, {"mode", I(t.mode)}},
+             {{"Source", *src}, {"Effect", *t.effect}}};
+      const Image out = r.run();
+      const Image ref = slope_blur_reference(*src, *t.effect, t.intensity, t.samples, t.mode);
+      EXPECT_EQ(max_abs_diff_f(out, ref), 0.f)
+          << type << " intensity " << t.intensity << " samples " << t.samples << " mode " << t.mode
+          << (t.effect == &noisy ? " noisy" : " smooth");
+    }
+  // Tall images with gentle slopes: every tap within a row or two of its pixel, except across
+  // the wrap seam (what a schedule over bands of rows must get right).
+  const Image gentle = gray_image(64, 512, [](int x, int y) {
+    return 0.5f + 0.3f * std::sin(kTau * (x / 64.f + y / 512.f)) +
+           0.1f * std::cos(kTau * (2 * x / 64.f - y / 256.f));
+  });
+  const Image tall = gray_image(64, 512, [](int x, int y) {
+    return 0.5f + 0.4f * std::sin(kTau * x / 16.f) * std::cos(kTau * y / 8.f);
+  });
+  const Image tall_color = color_image(64, 512, [](int x, int y, int k) {
+    return k == 3 ? 1.f
+                  : 0.5f + 0.4f * std::sin(kTau * (x + 5 * k) / 16.f) * std::cos(kTau * y / 8.f);
+  });
+  const Case gentle_cases[] = {{&gentle, 0.5f, 8, 7}, {&gentle, -1.f, 5, 5}, {&gentle, 2.f, 7, 6},
+                               {&gentle, 0.2f, 2, 7}, {&gentle, 1.f, 3, 7},  {&gentle, 4.f, 9, 7},
+                               {&gentle, 0.5f, 64, 7}};
+  for (const Case& t : gentle_cases)
+    for (const Image* src : {&tall, &tall_color}) {
+      const char* type = src == &tall ? "slope_blur_grayscale" : "slope_blur";
+      FRun r{type,
+             {{"Intensity", F(t.intensity)}, {"Samples", I(t.samples)}, {"mode", I(t.mode)}},
+             {{"Source", *src}, {"Effect", *t.effect}}};
+      const Image ref = slope_blur_reference(*src, *t.effect, t.intensity, t.samples, t.mode);
+      EXPECT_EQ(max_abs_diff_f(r.run(), ref), 0.f)
+          << type << " intensity " << t.intensity << " samples " << t.samples << " mode " << t.mode;
+    }
+}
+
 TEST(LibFilterNonUniform, BlackEffectIsSharpWhiteEffectBlurs) {
   FRun black{
       "non_uniform_blur_grayscale", {}, {{"Source", pattern_gray()}, {"Effect", constant(0.f)}}};
