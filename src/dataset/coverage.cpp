@@ -417,8 +417,10 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
         if (std::any_of(g.nodes.begin(), g.nodes.end(), is_local_sub_graph)) {
           PrepGraphOptions io;
           io.foreign_functions = true;  // evaluated with the dependencies' functions
-          // Nested utility graphs multiply: a graph as read may grow past prep's bound.
-          io.max_nodes = 512;
+          // Nested utility graphs multiply: a graph as read may grow past prep's bound (GBT's
+          // 64-node Shape_to_RectData test inlines to several thousand nodes); the bound is
+          // 8 x max_nodes, and the child's time limit and memory budget still apply.
+          io.max_nodes = 4096;
           PrepGraphResult ir = inline_sub_graphs(*pp, g, loader, io);
           if (ir.kept) {
             j.prepared = std::move(ir.graph);
