@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -126,10 +127,18 @@ void slope_blur_impl(NodeContext& c, const Image& in, int mode, int blur_mode) {
   // each step is then a plain gather. With a strong or noisy Effect the positions scatter over
   // the whole image, so the steps are bound by memory latency; the floor, clamp and modulo of
   // the taps would otherwise be paid Samples times per pixel.
+  // The tap arrays are pixel buffers from the image pool, uninitialized: fresh zero-filled
+  // vectors cost a page fault per 4 KB and a serial zeroing pass on every call, which took about
+  // half the node's time (and more at 2048², where the two threads' faults contend). The packed
+  // corners are stored in a float buffer as raw 32-bit words (memcpy, no float conversion).
   const size_t n = static_cast<size_t>(w) * h;
   MM_INTERNAL_ASSERT(n < (size_t{1} << 30));  // packed corner indices (sizes stop at 8192²)
-  std::vector<uint32_t> corner(n);
-  std::vector<float> fxw(n), fyw(n);
+  Image corner_buf = Image::uninitialized(w, h, 1), fxw_buf = Image::uninitialized(w, h, 1),
+        fyw_buf = Image::uninitialized(w, h, 1);
+  static_assert(sizeof(uint32_t) == sizeof(float));
+  float* corner = corner_buf.data();
+  float* fxw = fxw_buf.data();
+  float* fyw = fyw_buf.data();
   constexpr uint32_t kWrapX = 1u << 30, kWrapY = 1u << 31, kIndex = kWrapX - 1;
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -144,8 +153,9 @@ void slope_blur_impl(NodeContext& c, const Image& in, int mode, int blur_mode) {
         int ty0 = static_cast<int>(std::clamp(fly, -1e8f, 1e8f));
         tx0 = tx0 >= 0 && tx0 < w ? tx0 : wrap_index(tx0, w);
         ty0 = ty0 >= 0 && ty0 < h ? ty0 : wrap_index(ty0, h);
-        corner[i] = static_cast<uint32_t>(static_cast<size_t>(ty0) * w + tx0) |
-                    (tx0 + 1 == w ? kWrapX : 0u) | (ty0 + 1 == h ? kWrapY : 0u);
+        const uint32_t q = static_cast<uint32_t>(static_cast<size_t>(ty0) * w + tx0) |
+                           (tx0 + 1 == w ? kWrapX : 0u) | (ty0 + 1 == h ? kWrapY : 0u);
+        std::memcpy(corner + i, &q, sizeof q);
         fxw[i] = fx - flx;
         fyw[i] = fy - fly;
       }
@@ -166,7 +176,8 @@ void slope_blur_impl(NodeContext& c, const Image& in, int mode, int blur_mode) {
     const bool last = s + 1 == samples;
     parallel_rows(c.pool, h, [&](int y0, int y1) {
       for (size_t i = static_cast<size_t>(y0) * w; i < static_cast<size_t>(y1) * w; ++i) {
-        const uint32_t q = corner[i];
+        uint32_t q;
+        std::memcpy(&q, corner + i, sizeof q);
         const int64_t i00 = q & kIndex;
         const int64_t ox = (q & kWrapX) ? wrap_x : 1, oy = (q & kWrapY) ? wrap_y : w;
         const float* p00 = src + i00 * C;
