@@ -140,12 +140,10 @@ def main(path):
         w("HBAO cannot be exactly linear: it samples one mip level more per doubling of the size "
           "(levels 0 .. log2(N) - 2, 8 at 512², 10 at 2048²: 16 x 10 / 8 = 20x). Slope Blur's step "
           "is Intensity / Samples x N² x the Effect's per-pixel slope: on white noise every tap "
-          "lands somewhere else in the image; on this smooth Effect the taps stay coherent, but "
-          "Slope Blur still grows faster than the pixels: each of its Samples warp passes streams "
-          "about seven full-image float arrays (source, taps, weights, ping-pong buffers, sum), "
-          "about 7 MB for a gray 512² image, which stays in the cache, and about 112 MB at 2048², "
-          "which does not (the colour variant, 19 MB at 512², already misses at 512² and grows "
-          "less). This is a measured limitation, not solved yet.")
+          "lands somewhere else in the image; on this smooth Effect the taps stay coherent and "
+          "its growth is linear. (It grew 27-51x while its tap arrays were fresh zero-filled "
+          "vectors: a page fault per 4 KB and a serial zeroing pass on every call, worse at "
+          "2048² where the two threads' faults contend; they are pooled pixel buffers now.)")
         w("")
         w("| node | 512² ms | 2048² ms | growth | per-pixel cost 2048² / 512² |")
         w("|---|---|---|---|---|")
