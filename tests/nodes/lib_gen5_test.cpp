@@ -196,6 +196,19 @@ TEST(LibScratches2, RotationVarZeroAlignsTheArcs) {
   EXPECT_GT(gx, 2.0 * gy);
 }
 
+TEST(LibGen5, TilingParameterIsNotTheGraphTiling) {
+  // Herb 1's and Parquet 1's `Tiling` (the node's count, as the .sbs identifies it) and the
+  // common base parameter `tiling` (the wrap mode) are different identifiers: parameters match
+  // by exact name, so setting one leaves the other as it was.
+  for (const char* type : {"herb_1", "parquet_1"}) {
+    const Image three = gen(type, {{"Tiling", I(3)}}, 7);
+    EXPECT_GT(max_abs_diff_f(three, gen(type, {{"Tiling", I(1)}}, 7)), 0.1f) << type;
+    EXPECT_EQ(max_abs_diff_f(three, gen(type, {{"Tiling", I(3)}, {"tiling", I(0)}}, 7)), 0.f)
+        << type;
+    EXPECT_EQ(max_abs_diff_f(gen(type, {}, 7), gen(type, {{"tiling", I(0)}}, 7)), 0.f) << type;
+  }
+}
+
 TEST(LibHerb1, DensityRaisesTheMeanAndZeroIsEmpty) {
   EXPECT_EQ(mean(gen("herb_1", {{"density", F(0.f)}}, 6)), 0.0);
   const double a = mean(gen("herb_1", {{"density", F(0.2f)}}, 7));
