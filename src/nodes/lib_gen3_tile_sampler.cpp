@@ -14,6 +14,7 @@
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
 #include "nodes/lib_common.h"
+#include "nodes/lib_mip.h"
 
 namespace mm {
 namespace {
@@ -300,73 +301,6 @@ struct Draw {
   int x0, x1, y0, y1;  // pixel range, end exclusive
 };
 
-// The mip pyramid of a pattern input for the bilinear_mipmap filtering: level 0 is the input,
-// each further level the 2x2 box mean of the one before (texel pairs wrap at odd sizes, as the
-// stamps wrap), down to 1 x 1.
-struct MipPyramid {
-  const Image* base = nullptr;
-  std::vector<Image> coarser;  // levels 1, 2, ...
-
-  int levels() const { return 1 + static_cast<int>(coarser.size()); }
-  const Image& level(int l) const { return l == 0 ? *base : coarser[static_cast<size_t>(l - 1)]; }
-};
-
-Image box_down_wrap(const Image& in, ThreadPool& pool) {
-  const int iw = in.width(), ih = in.height(), nc = in.channels();
-  const int w = std::max(1, iw / 2), h = std::max(1, ih / 2);
-  Image out = Image::uninitialized(w, h, nc);
-  parallel_rows(pool, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* a = in.row(2 * y % ih);
-      const float* b = in.row((2 * y + 1) % ih);
-      float* o = out.row(y);
-      for (int x = 0; x < w; ++x) {
-        const int xa = 2 * x % iw, xb = (2 * x + 1) % iw;
-        for (int k = 0; k < nc; ++k)
-          o[x * nc + k] =
-              0.25f * ((a[xa * nc + k] + a[xb * nc + k]) + (b[xa * nc + k] + b[xb * nc + k]));
-      }
-    }
-  });
-  return out;
-}
-
-MipPyramid mip_pyramid(const Image& img, ThreadPool& pool) {
-  MipPyramid m;
-  m.base = &img;
-  while (m.level(m.levels() - 1).width() > 1 || m.level(m.levels() - 1).height() > 1)
-    m.coarser.push_back(box_down_wrap(m.level(m.levels() - 1), pool));
-  return m;
-}
-
-// Mip level (fractional) of a stamp: log2 of the pattern texels one output pixel spans, the
-// longer of the footprints of a pixel step along x and along y (the stamp's map from pixels to
-// texels is affine: its rotation and half-size). Below 0 (magnified) it is level 0, which is
-// plain bilinear.
-float stamp_lod(const Stamp& s, const Image& img, float fw, float fh) {
-  // d(su, sv) / d(pixel) in texels: su = (ca du + sa dv) / (2 hx), sv = (-sa du + ca dv) / (2 hy).
-  const float tw = static_cast<float>(img.width()) / (2.f * s.hx);
-  const float th = static_cast<float>(img.height()) / (2.f * s.hy);
-  const float ax = tw * s.ca / fw, bx = -th * s.sa / fw;  // one pixel along x
-  const float ay = tw * s.sa / fh, by = th * s.ca / fh;   // one pixel along y
-  const float rho2 = std::max(ax * ax + bx * bx, ay * ay + by * by);
-  // (Capped: a vanishing tile reads the 1 x 1 level; keeps the int conversion defined.)
-  return rho2 > 1.f ? std::min(0.5f * std::log2(rho2), 64.f) : 0.f;
-}
-
-// Trilinear sample: bilinear in the two levels around `lod`, blended by its fraction.
-void sample_mip(const MipPyramid& m, float lod, float u, float v, float* out) {
-  const int last = m.levels() - 1;
-  const int l0 = std::min(static_cast<int>(lod), last);
-  const float f = l0 < last ? lod - static_cast<float>(l0) : 0.f;
-  sample_bilinear(m.level(l0), u, v, out);
-  if (f > 0.f) {
-    float hi[4];
-    sample_bilinear(m.level(l0 + 1), u, v, hi);
-    for (int k = 0; k < m.base->channels(); ++k) out[k] += (hi[k] - out[k]) * f;
-  }
-}
-
 void tile_sampler_impl(NodeContext& c, bool color) {
   SamplerParams p;
   p.color = color;
@@ -380,8 +314,8 @@ void tile_sampler_impl(NodeContext& c, bool color) {
   if (p.distribution < 0 || p.distribution > 2)
     c.fail("params.pattern_input_distribution", "must be random, cycle or map");
   const int filtering = c.i("pattern_input_filtering");
-  p.nearest = filtering == 2;
-  const bool mipmap = filtering == 0;
+  p.nearest = filtering == lib::kFilterNearest;
+  const bool mipmap = filtering == lib::kFilterMipmap;
   p.var = lib::clamp01(c.f("pattern_specific"));
   p.var_random = lib::clamp01(c.f("pattern_specific_random"));
   p.rot_quarter = c.i("pattern_rotation") & 3;
@@ -482,10 +416,10 @@ void tile_sampler_impl(NodeContext& c, bool color) {
   for (int k = 1; k < 6; ++k) inputs[k] = c.input("pattern_input_" + std::to_string(k + 1));
   const Image* background = c.input("background_input");
   // Pyramids of the pattern inputs the tiles may pick, for the mipmapped filtering.
-  MipPyramid mips[6];
+  lib::MipPyramid mips[6];
   if (mipmap && p.pattern == lib::kImage)
     for (int k = 0; k < p.input_count; ++k)
-      if (inputs[k]) mips[k] = mip_pyramid(*inputs[k], c.pool);
+      if (inputs[k]) mips[k] = lib::mip_pyramid(*inputs[k], c.pool);
 
   // Stamps in rendering order (row-major, or reversed).
   const size_t n_tiles = static_cast<size_t>(p.nx) * p.ny;
@@ -576,8 +510,8 @@ void tile_sampler_impl(NodeContext& c, bool color) {
         const float lim = p.pattern == lib::kImage ? 1.f : 1.f + 0.5f * aa;
         const Image* img = p.pattern == lib::kImage ? inputs[s.input] : nullptr;
         if (p.pattern == lib::kImage && !img) continue;
-        const MipPyramid* mip = img && mipmap ? &mips[s.input] : nullptr;
-        const float lod = mip ? stamp_lod(s, *img, fw, fh) : 0.f;
+        const lib::MipPyramid* mip = img && mipmap ? &mips[s.input] : nullptr;
+        const float lod = mip ? lib::stamp_lod(*img, s.hx, s.hy, s.ca, s.sa, fw, fh) : 0.f;
         for (int y = ya; y < yb; ++y) {
           const float dv = (static_cast<float>(y) + 0.5f) / fh - d.cv;
           float* orow = out.row(y);
@@ -601,7 +535,7 @@ void tile_sampler_impl(NodeContext& c, bool color) {
                 const float* t = sample_nearest(*img, su, sv);
                 for (int k = 0; k < img->channels(); ++k) smp[k] = t[k];
               } else if (mip) {
-                sample_mip(*mip, lod, su, sv, smp);
+                lib::sample_mip(*mip, lod, su, sv, smp);
               } else {
                 sample_bilinear(*img, su, sv, smp);
               }
