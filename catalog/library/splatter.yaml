@@ -15,6 +15,9 @@ note: >-
   the result. Stamps wrap around the border, so it tiles. With Source unconnected a bell spot is
   stamped (ours). Max blending replaces Designer's max/copy mix and the random offset length is a
   uniform draw [uncertain].
+  bilinear_mipmap samples a mip pyramid of the Source (2x2 box means, wrapping) trilinearly, at
+  the level of the texels one output pixel spans in that stamp (from its size and rotation; level
+  0, plain bilinear, when a texel covers a pixel or more), as Tile Sampler does.
 inputs:
   - {name: Source, type: gray, doc: "The pattern to scatter (unconnected: a bell spot)"}
 outputs:
@@ -45,7 +48,7 @@ params:
   - {name: Size_Var, type: float, default: 0, min: 0, max: 1,
      doc: "Random shrinking of each stamp (fraction)"}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the Source (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the Source: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: Output_Min, type: float, default: 0, min: 0, max: 1,
      doc: "Output level of black"}
   - {name: Output_Max, type: float, default: 1, min: 0, max: 1,

@@ -25,6 +25,9 @@ note: >-
   the result tiles. The exact ring spacing, spiral, angle-random and offset scales are
   [uncertain]; non_square_expansion is not exposed. At most 4096 stamps (pattern_amount x
   ring_amount).
+  bilinear_mipmap samples a mip pyramid of each pattern input (2x2 box means, wrapping)
+  trilinearly, at the level of the texels one output pixel spans in that stamp (from its size and
+  rotation; level 0, plain bilinear, when a texel covers a pixel or more), as Tile Sampler does.
 inputs:
   - {name: background, type: gray, doc: "Optional background image (replaces background_color)"}
   - {name: pattern_input_1, type: gray, doc: "Pattern image 1 (pattern = image)"}
@@ -53,7 +56,7 @@ params:
   - {name: pattern_input_distribution, type: enum, enum: [random, by_pattern, by_ring], default: random,
      doc: "How stamps pick among the pattern inputs: at random, cycling by pattern number or by ring"}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern inputs (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern inputs: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: pattern_specific, type: float, default: 0, min: 0, max: 1,
      doc: "Pattern-specific variation: bevel width of brick, ring count of waves, ..."}
   - {name: pattern_symmetry_random, type: float, default: 0, min: 0, max: 1,

@@ -27,6 +27,9 @@ note: >-
   ring_amount). Colour variant: identifiers follow the grayscale node's; pattern_color and
   background_color are RGBA and luminance_random pulls R, G and B toward independent random
   values; both are [uncertain] (the reference lists only the grayscale node).
+  bilinear_mipmap samples a mip pyramid of each pattern input (2x2 box means, wrapping)
+  trilinearly, at the level of the texels one output pixel spans in that stamp (from its size and
+  rotation; level 0, plain bilinear, when a texel covers a pixel or more), as Tile Sampler does.
 inputs:
   - {name: background, type: color, doc: "Optional background image (replaces background_color)"}
   - {name: pattern_input_1, type: color, doc: "Pattern image 1 (pattern = image)"}
@@ -55,7 +58,7 @@ params:
   - {name: pattern_input_distribution, type: enum, enum: [random, by_pattern, by_ring], default: random,
      doc: "How stamps pick among the pattern inputs: at random, cycling by pattern number or by ring"}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern inputs (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern inputs: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: pattern_specific, type: float, default: 0, min: 0, max: 1,
      doc: "Pattern-specific variation: bevel width of brick, ring count of waves, ..."}
   - {name: pattern_symmetry_random, type: float, default: 0, min: 0, max: 1,

@@ -13,6 +13,10 @@ note: >-
   composited over Background_Color; Color_Var multiplies each channel of a stamp by 1 - Color_Var
   x a random draw. Output_Min..Max levels the RGB. Max-coverage compositing and the per-channel
   colour variation are [uncertain].
+  bilinear_mipmap samples mip pyramids of the Source and Source_alpha (2x2 box means, wrapping)
+  trilinearly, at the level of the texels one output pixel spans in that stamp (from its
+  size and rotation; level 0, plain bilinear, when a texel covers a pixel or more), as Tile
+  Sampler does.
 inputs:
   - {name: Source, type: color, doc: "The colour pattern to scatter (unconnected: a white disc)"}
   - {name: Source_alpha, type: gray, doc: "Optional coverage of the pattern (default: Source alpha)"}
@@ -44,7 +48,7 @@ params:
   - {name: Size_Var, type: float, default: 0, min: 0, max: 1,
      doc: "Random shrinking of each stamp (fraction)"}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the Source (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the Source: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: Output_Min, type: float, default: 0, min: 0, max: 1,
      doc: "Output level of black (RGB)"}
   - {name: Output_Max, type: float, default: 1, min: 0, max: 1,

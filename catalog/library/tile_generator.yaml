@@ -26,6 +26,9 @@ note: >-
   does not change the result here. Which of horizontal/vertical mask hides rows is [uncertain]; row-offset random
   and the FX-map pattern shapes are statistically, not pixel, equivalent. Legacy package
   tile_generator.sbs outputs TileGenerator.
+  bilinear_mipmap samples a mip pyramid of each pattern input (2x2 box means, wrapping)
+  trilinearly, at the level of the texels one output pixel spans in that stamp (from its size and
+  rotation; level 0, plain bilinear, when a texel covers a pixel or more), as Tile Sampler does.
 inputs:
   - {name: background, type: gray, doc: "Optional background image (replaces background_color)"}
   - {name: pattern_input_1, type: gray, doc: "Pattern image 1 (pattern = image)"}
@@ -52,7 +55,7 @@ params:
   - {name: pattern_specific, type: float2, default: [0.2, 0], min: 0, max: 1,
      doc: "Pattern-specific variation (x): bevel width of brick, ring count of waves, ..."}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern inputs (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern inputs: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: pattern_rotation, type: enum, enum: [deg0, deg90, deg180, deg270], default: deg0,
      doc: "Quarter-turn rotation of every pattern"}
   - {name: pattern_rotation_random, type: float, default: 0, min: 0, max: 1,

@@ -20,6 +20,9 @@ note: >-
   packages (pkg://tile_generator_color of tile_generator_color.sbs) used Nb_X, Nb_Y, Middle_Size
   and Pattern_Type, accepted as aliases; whether Pattern_Type indices match the current pattern
   enum is [uncertain]; their Source input is pattern_input_1.
+  bilinear_mipmap samples a mip pyramid of each pattern input (2x2 box means, wrapping)
+  trilinearly, at the level of the texels one output pixel spans in that stamp (from its size and
+  rotation; level 0, plain bilinear, when a texel covers a pixel or more), as Tile Sampler does.
 inputs:
   - {name: background, type: color, doc: "Optional background image (replaces background_color)"}
   - {name: pattern_input_1, type: color, doc: "Colour pattern image 1 (pattern = image)", aliases: [Source]}
@@ -46,7 +49,7 @@ params:
   - {name: pattern_specific, type: float2, default: [0.2, 0], min: 0, max: 1,
      doc: "Pattern-specific variation (x): bevel width of brick, ring count of waves, ..."}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern inputs (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern inputs: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: pattern_rotation, type: enum, enum: [deg0, deg90, deg180, deg270], default: deg0,
      doc: "Quarter-turn rotation of every pattern"}
   - {name: pattern_rotation_random, type: float, default: 0, min: 0, max: 1,

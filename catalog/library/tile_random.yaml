@@ -22,6 +22,9 @@ note: >-
   pattern_color_random appears in the corpus instance; every other identifier, default and enum
   is [uncertain], taken from the documented parameter labels (Tile Sampler's background_input and
   pattern_input slot names).
+  bilinear_mipmap samples a mip pyramid of the pattern input (2x2 box means, wrapping)
+  trilinearly, at the level of the texels one output pixel spans in that stamp (from its size and
+  rotation; level 0, plain bilinear, when a texel covers a pixel or more), as Tile Sampler does.
 inputs:
   - {name: background_input, type: gray, doc: "Optional background image (replaces background_color)"}
   - {name: pattern_input, type: gray, doc: "Pattern image (pattern = image)"}
@@ -37,7 +40,7 @@ params:
             waves, half_bell, ridged_bell, crescent, capsule, cone, gradation_offset],
      doc: "Pattern stamped in every rectangle (image uses the pattern input)"}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern input (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern input: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: pattern_specific, type: float, default: 0.2, min: 0, max: 1,
      doc: "Pattern-specific variation: bevel width of brick, ring count of waves, ..."}
   - {name: pattern_specific_random, type: float, default: 0, min: 0, max: 1,

@@ -23,6 +23,9 @@ note: >-
   is [uncertain], taken from the documented parameter labels (Tile Sampler's background_input and
   pattern_input slot names). Colour variant: pattern_color and background_color are RGBA and
   pattern_color_random pulls R, G and B toward independent random values [uncertain].
+  bilinear_mipmap samples a mip pyramid of the pattern input (2x2 box means, wrapping)
+  trilinearly, at the level of the texels one output pixel spans in that stamp (from its size and
+  rotation; level 0, plain bilinear, when a texel covers a pixel or more), as Tile Sampler does.
 inputs:
   - {name: background_input, type: color, doc: "Optional background image (replaces background_color)"}
   - {name: pattern_input, type: color, doc: "Pattern image (pattern = image)"}
@@ -38,7 +41,7 @@ params:
             waves, half_bell, ridged_bell, crescent, capsule, cone, gradation_offset],
      doc: "Pattern stamped in every rectangle (image uses the pattern input)"}
   - {name: image_input_filtering, type: enum, enum: [bilinear_mipmap, bilinear, nearest],
-     default: bilinear_mipmap, doc: "Sampling of the pattern input (mipmapping is treated as bilinear)"}
+     default: bilinear_mipmap, doc: "Sampling of the pattern input: trilinear in a mip pyramid (no aliasing of small stamps), bilinear or nearest"}
   - {name: pattern_specific, type: float, default: 0.2, min: 0, max: 1,
      doc: "Pattern-specific variation: bevel width of brick, ring count of waves, ..."}
   - {name: pattern_specific_random, type: float, default: 0, min: 0, max: 1,

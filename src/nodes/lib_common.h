@@ -15,6 +15,7 @@
 #include "core/sampling.h"
 #include "core/thread_pool.h"
 #include "engine/node_context.h"
+#include "nodes/lib_mip.h"
 
 namespace mm::lib {
 
@@ -288,13 +289,17 @@ inline void generate(NodeContext& c, Fn&& fn) {
 }
 
 // Samples a pattern input at stamp coordinates (qx, qy) in [-1, 1]² (the stamp's square maps onto
-// the whole input), nearest or bilinear, into out[4]: RGBA, or a gray input's value as RGB with
-// alpha 1.
-inline void sample_stamp(const Image& img, bool nearest, float qx, float qy, float* out) {
+// the whole input), nearest, bilinear, or trilinear at level `lod` of its pyramid `mip` (the
+// mipmapped filtering; the pyramid of img), into out[4]: RGBA, or a gray input's value as RGB
+// with alpha 1.
+inline void sample_stamp(const Image& img, bool nearest, float qx, float qy, float* out,
+                         const MipPyramid* mip = nullptr, float lod = 0.f) {
   const float su = 0.5f * (qx + 1.f), sv = 0.5f * (qy + 1.f);
   out[0] = 0.f;  // the samplers write img.channels() values, which the compiler cannot bound
   if (nearest)
     std::copy_n(sample_nearest(img, su, sv), img.channels(), out);
+  else if (mip)
+    sample_mip(*mip, lod, su, sv, out);
   else
     sample_bilinear(img, su, sv, out);
   if (img.channels() == 1) {

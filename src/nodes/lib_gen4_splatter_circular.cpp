@@ -13,6 +13,7 @@
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
 #include "nodes/lib_common.h"
+#include "nodes/lib_mip.h"
 
 namespace mm {
 namespace {
@@ -37,6 +38,8 @@ struct Circular {
   int pattern = lib::kParaboloid;
   float var = 0.f;
   bool nearest = false;
+  bool mipmap = false;  // image_input_filtering bilinear_mipmap (with an image pattern)
+  int input_count = 1;
   int blend = kMax;
   float opacity = 1.f;
   float lum_random = 0.f;
@@ -87,8 +90,11 @@ Circular setup(NodeContext& c, const char* node) {
   if (g.pattern < 0 || g.pattern > 17)
     c.fail("params.pattern", "unknown pattern index " + std::to_string(g.pattern));
   const int input_count = lib::grid_param(c, "pattern_input_number", 1, 6);
+  g.input_count = input_count;
   const int distribution = c.i("pattern_input_distribution");
-  g.nearest = c.i("image_input_filtering") == 2;
+  const int filtering = c.i("image_input_filtering");
+  g.nearest = filtering == lib::kFilterNearest;
+  g.mipmap = filtering == lib::kFilterMipmap && g.pattern == lib::kImage;
   g.var = clamp01(c.f("pattern_specific"));
   const float sym_random = clamp01(c.f("pattern_symmetry_random"));
   const int sym_mode = c.i("pattern_symmetry_random_mode");
@@ -281,6 +287,8 @@ void splatter_circular(NodeContext& c) {
   for (int k = 0; k < 6; ++k) inputs[k] = c.input("pattern_input_" + std::to_string(k + 1));
   const Image* background = c.input("background");
   const float px_uv = lib::pixel_uv(c);
+  const lib::StampMips mips(inputs, g.input_count, g.mipmap, c.pool);
+  const float fw = static_cast<float>(c.width), fh = static_cast<float>(c.height);
   lib::generate(c, [&](float u, float v) {
     const float bg = background ? sample_nearest(*background, u, v)[0] : bg_color;
     float acc = 0.f;
@@ -289,8 +297,10 @@ void splatter_circular(NodeContext& c) {
       if (g.pattern == lib::kImage) {
         const Image* img = inputs[s.input];
         if (!img) return;
+        const lib::MipPyramid* mip = mips.pyramid(s.input);
+        const float lod = mip ? lib::stamp_lod(*img, s.hx, s.hy, s.ca, s.sa, fw, fh) : 0.f;
         float smp[4];
-        lib::sample_stamp(*img, g.nearest, qx, qy, smp);
+        lib::sample_stamp(*img, g.nearest, qx, qy, smp, mip, lod);
         prof = smp[0];
       } else {
         prof = lib::pattern_profile(g.pattern, qx, qy, g.var, px_uv / std::max(s.hx, s.hy));
@@ -315,6 +325,8 @@ void splatter_circular_color(NodeContext& c) {
   for (int k = 0; k < 6; ++k) inputs[k] = c.input("pattern_input_" + std::to_string(k + 1));
   const Image* background = c.input("background");
   const float px_uv = lib::pixel_uv(c);
+  const lib::StampMips mips(inputs, g.input_count, g.mipmap, c.pool);
+  const float fw = static_cast<float>(c.width), fh = static_cast<float>(c.height);
   lib::generate_rgba(c, [&](float u, float v, float* res) {
     float bg[4] = {bg_color[0], bg_color[1], bg_color[2], bg_color[3]};
     if (background) std::copy_n(sample_nearest(*background, u, v), 4, bg);
@@ -324,7 +336,9 @@ void splatter_circular_color(NodeContext& c) {
       if (g.pattern == lib::kImage) {
         const Image* img = inputs[s.input];
         if (!img) return;
-        lib::sample_stamp(*img, g.nearest, qx, qy, smp);
+        const lib::MipPyramid* mip = mips.pyramid(s.input);
+        const float lod = mip ? lib::stamp_lod(*img, s.hx, s.hy, s.ca, s.sa, fw, fh) : 0.f;
+        lib::sample_stamp(*img, g.nearest, qx, qy, smp, mip, lod);
       } else {
         smp[0] = smp[1] = smp[2] = smp[3] =
             lib::pattern_profile(g.pattern, qx, qy, g.var, px_uv / std::max(s.hx, s.hy));

@@ -12,6 +12,7 @@
 #include "engine/node_registry.h"
 #include "nodes/lib_common.h"
 #include "nodes/lib_gen4_tile_core.h"
+#include "nodes/lib_mip.h"
 
 namespace mm {
 namespace {
@@ -34,6 +35,8 @@ void tile_generator_color(NodeContext& c) {
   const Image* background = c.input("background");
   const float px_uv = lib::pixel_uv(c);
   const TileLayout layout(p, c.pool);
+  const lib::StampMips mips(inputs, p.input_count, p.mipmap, c.pool);
+  const float fw = static_cast<float>(c.width), fh = static_cast<float>(c.height);
 
   // Per-tile colours, drawn once per execution: four independent streams, one per channel.
   // The by-number / by-scale factor is applied per visit (it lives in the tile).
@@ -63,7 +66,9 @@ void tile_generator_color(NodeContext& c) {
       if (p.pattern == lib::kImage) {
         const Image* img = inputs[t.input];
         if (!img) return;
-        lib::sample_stamp(*img, p.nearest, qx, qy, smp);
+        const lib::MipPyramid* mip = mips.pyramid(t.input);
+        const float lod = mip ? lib::stamp_lod(*img, t.hx, t.hy, t.ca, t.sa, fw, fh) : 0.f;
+        lib::sample_stamp(*img, p.nearest, qx, qy, smp, mip, lod);
       } else {
         smp[0] = smp[1] = smp[2] = smp[3] = layout.shape(t, qx, qy, px_uv);
       }

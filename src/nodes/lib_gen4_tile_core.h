@@ -24,6 +24,7 @@ struct TileParams {
   int input_count = 1;
   bool input_cycle = false;
   bool nearest = false;
+  bool mipmap = false;  // image_input_filtering bilinear_mipmap (with an image pattern)
   int rot_quarter = 0;
   float rot90_random = 0.f;
   bool quincunx = false;
@@ -176,7 +177,9 @@ inline TileParams read_layout(NodeContext& c, const char* node) {
   p.var = lib::clamp01(c.f2("pattern_specific")[0]);
   p.input_count = lib::grid_param(c, "pattern_input_number", 1, 6);
   p.input_cycle = c.i("pattern_input_distribution") == 1;
-  p.nearest = c.i("image_input_filtering") == 2;
+  const int filtering = c.i("image_input_filtering");
+  p.nearest = filtering == lib::kFilterNearest;
+  p.mipmap = filtering == lib::kFilterMipmap && p.pattern == lib::kImage;
   p.rot_quarter = c.i("pattern_rotation") & 3;
   p.rot90_random = lib::clamp01(c.f("pattern_rotation_random"));
   p.quincunx = c.b("pattern_quincunx_flip");

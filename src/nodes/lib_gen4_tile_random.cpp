@@ -12,6 +12,7 @@
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
 #include "nodes/lib_common.h"
+#include "nodes/lib_mip.h"
 
 namespace mm {
 namespace {
@@ -28,6 +29,7 @@ struct TileRandom {
   int pattern = lib::kBrick;
   float var = 0.2f, var_random = 0.f;
   bool nearest = false;
+  bool mipmap = false;  // image_input_filtering bilinear_mipmap (with an image pattern)
   int rot90 = 0;
   float sym_random = 0.f;
   int sym_mode = 0;
@@ -60,6 +62,7 @@ struct TileRandom {
 struct Hit {
   float prof = 0.f;  // pattern value (0 outside the stamp or in a masked rectangle)
   float qx = 0.f, qy = 0.f;
+  float hx = 1.f, hy = 1.f, ca = 1.f, sa = 0.f;  // the stamp: half-size (UV) and rotation
   bool inside = false;
   float factor = 1.f;  // colour parametrisation factor
   float r[4] = {0, 0, 0, 0};
@@ -74,7 +77,9 @@ TileRandom read(NodeContext& c, const char* node) {
     c.fail("params.pattern", "unknown pattern index " + std::to_string(p.pattern));
   p.var = clamp01(c.f("pattern_specific"));
   p.var_random = clamp01(c.f("pattern_specific_random"));
-  p.nearest = c.i("image_input_filtering") == 2;
+  const int filtering = c.i("image_input_filtering");
+  p.nearest = filtering == lib::kFilterNearest;
+  p.mipmap = filtering == lib::kFilterMipmap && p.pattern == lib::kImage;
   p.rot90 = c.i("pattern_rotation");
   if (p.rot90 < 0 || p.rot90 > 5) c.fail("params.pattern_rotation", "unknown pattern rotation");
   p.sym_random = clamp01(c.f("pattern_symmetry_random"));
@@ -241,11 +246,26 @@ Hit locate(const TileRandom& p, float u, float v, float px_uv) {
   hit.inside = true;
   hit.qx = qx;
   hit.qy = qy;
+  hit.hx = hx;
+  hit.hy = hy;
+  hit.ca = ca;
+  hit.sa = sa;
   if (p.pattern != lib::kImage) {
     const float var = p.var * (1.f - p.var_random * p.rnd(p.s_var, iw, jw, leaf));
     hit.prof = lib::pattern_profile(p.pattern, qx, qy, var, px_uv / std::max(hx, hy));
   }
   return hit;
+}
+
+// The pattern input at the hit, with the node's filtering (the mip level from the stamp's size
+// and rotation).
+void sample_hit(const NodeContext& c, const TileRandom& p, const Image& img,
+                const lib::StampMips& mips, const Hit& hit, float* smp) {
+  const lib::MipPyramid* mip = mips.pyramid(0);
+  const float lod = mip ? lib::stamp_lod(img, hit.hx, hit.hy, hit.ca, hit.sa,
+                                         static_cast<float>(c.width), static_cast<float>(c.height))
+                        : 0.f;
+  lib::sample_stamp(img, p.nearest, hit.qx, hit.qy, smp, mip, lod);
 }
 
 void tile_random(NodeContext& c) {
@@ -259,6 +279,7 @@ void tile_random(NodeContext& c) {
   const Image* pattern_input = c.input("pattern_input");
   const Image* background = c.input("background_input");
   const float px_uv = lib::pixel_uv(c);
+  const lib::StampMips mips(&pattern_input, 1, p.mipmap, c.pool);
   lib::generate(c, [&](float u, float v) {
     const float bg = background ? sample_nearest(*background, u, v)[0] : bg_color;
     const Hit hit = locate(p, u, v, px_uv);
@@ -267,7 +288,7 @@ void tile_random(NodeContext& c) {
     if (p.pattern == lib::kImage) {
       if (!pattern_input) return clamp01(bg);
       float smp[4];
-      lib::sample_stamp(*pattern_input, p.nearest, hit.qx, hit.qy, smp);
+      sample_hit(c, p, *pattern_input, mips, hit, smp);
       prof = smp[0];
     }
     float lum = color * hit.factor;
@@ -289,6 +310,7 @@ void tile_random_color(NodeContext& c) {
   const Image* pattern_input = c.input("pattern_input");
   const Image* background = c.input("background_input");
   const float px_uv = lib::pixel_uv(c);
+  const lib::StampMips mips(&pattern_input, 1, p.mipmap, c.pool);
   lib::generate_rgba(c, [&](float u, float v, float* res) {
     std::copy_n(&bg_color[0], 4, res);
     if (background) std::copy_n(sample_nearest(*background, u, v), 4, res);
@@ -297,7 +319,7 @@ void tile_random_color(NodeContext& c) {
     bool draw = hit.inside;
     if (draw && p.pattern == lib::kImage) {
       if (pattern_input)
-        lib::sample_stamp(*pattern_input, p.nearest, hit.qx, hit.qy, smp);
+        sample_hit(c, p, *pattern_input, mips, hit, smp);
       else
         draw = false;
     }

@@ -12,6 +12,7 @@
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
 #include "nodes/lib_common.h"
+#include "nodes/lib_mip.h"
 
 namespace mm {
 namespace {
@@ -33,6 +34,8 @@ struct SplatterSetup {
   float pan_u = 0.f, pan_v = 0.f;
   float out_min = 0.f, out_max = 1.f;
   bool nearest = false;
+  bool mipmap = false;        // image_input_filtering bilinear_mipmap
+  float fw = 1.f, fh = 1.f;   // output size in pixels (mip levels)
   std::vector<Stamp> stamps;  // n x n, row-major
 };
 
@@ -60,7 +63,13 @@ SplatterSetup setup_splatter(NodeContext& c, bool has_output_range, const char* 
     s.out_min = c.f("Output_Min");
     s.out_max = c.f("Output_Max");
   }
-  if (c.def.find_param("image_input_filtering")) s.nearest = c.i("image_input_filtering") == 2;
+  if (c.def.find_param("image_input_filtering")) {
+    const int filtering = c.i("image_input_filtering");
+    s.nearest = filtering == lib::kFilterNearest;
+    s.mipmap = filtering == lib::kFilterMipmap;
+  }
+  s.fw = static_cast<float>(c.width);
+  s.fh = static_cast<float>(c.height);
   for (float v :
        {w, h, rot, rot_var, disorder, gain, dis_angle, s.pan_u, s.pan_v, s.out_min, s.out_max})
     if (!std::isfinite(v)) c.fail("params", "splatter parameters must be finite numbers");
@@ -115,11 +124,34 @@ inline void visit_stamps(const SplatterSetup& s, float u, float v, Fn&& fn) {
                  });
 }
 
-inline float sample_gray(const Image& img, float px, float py, bool nearest) {
+// Mip level of a stamp over `img` for the mipmapped filtering (0 without a pyramid). The stamp's
+// half-size in UV is 1 / (ihx n); its turn is the opposite of (ca, sa), which the footprint
+// ignores.
+inline float splat_lod(const SplatterSetup& s, const Stamp& st, const Image& img,
+                       const lib::MipPyramid* mip) {
+  if (!mip) return 0.f;
+  const float nf = static_cast<float>(s.n);
+  return lib::stamp_lod(img, 1.f / (st.ihx * nf), 1.f / (st.ihy * nf), st.ca, -st.sa, s.fw, s.fh);
+}
+
+// The Source at stamp coordinates (px, py), with the node's filtering, into out (img.channels()
+// values).
+inline void sample_source(const Image& img, const SplatterSetup& s, const Stamp& st,
+                          const lib::MipPyramid* mip, float px, float py, float* out) {
   const float su = 0.5f * (px + 1.f), sv = 0.5f * (py + 1.f);
-  if (nearest) return sample_nearest(img, su, sv)[0];
+  if (s.nearest) {
+    std::copy_n(sample_nearest(img, su, sv), img.channels(), out);
+  } else if (mip) {
+    lib::sample_mip(*mip, splat_lod(s, st, img, mip), su, sv, out);
+  } else {
+    sample_bilinear(img, su, sv, out);
+  }
+}
+
+inline float sample_gray(const Image& img, const SplatterSetup& s, const Stamp& st,
+                         const lib::MipPyramid* mip, float px, float py) {
   float smp[4];
-  sample_bilinear(img, su, sv, smp);
+  sample_source(img, s, st, mip, px, py, smp);
   return smp[0];
 }
 
@@ -127,11 +159,12 @@ void splatter(NodeContext& c) {
   const SplatterSetup s = setup_splatter(c, true, "Lum_Var");
   const float bg = c.f("Background_color");
   const Image* src = c.input("Source");
+  const lib::StampMips mips(&src, 1, s.mipmap, c.pool);
   lib::generate(c, [&](float u, float v) {
     float acc = bg;
     visit_stamps(s, u, v, [&](const Stamp& st, float px, float py) {
       // Unconnected Source: a bell spot, so the node shows its layout on its own.
-      const float p = src ? sample_gray(*src, px, py, s.nearest)
+      const float p = src ? sample_gray(*src, s, st, mips.pyramid(0), px, py)
                           : lib::pattern_profile(lib::kBell, px, py, 0.f, 0.f);
       acc = std::max(acc, p * st.lum);
     });
@@ -159,6 +192,8 @@ void splatter_color(NodeContext& c) {
   const Float4 bg = c.f4("Background_Color");
   const Image* src = c.input("Source");
   const Image* src_alpha = c.input("Source_alpha");
+  const Image* sources[2] = {src, src_alpha};
+  const lib::StampMips mips(sources, 2, s.mipmap, c.pool);
   Image& out = c.new_output_uninit(0);
   const int w = out.width(), h = out.height(), ch = out.channels();
   parallel_rows(c.pool, h, [&](int y0, int y1) {
@@ -171,17 +206,9 @@ void splatter_color(NodeContext& c) {
         float best = 0.f;  // the most opaque stamp wins (max blending by coverage)
         visit_stamps(s, u, v, [&](const Stamp& st, float px, float py) {
           float rgba[4] = {1.f, 1.f, 1.f, 1.f};
-          if (src) {
-            const float su = 0.5f * (px + 1.f), sv = 0.5f * (py + 1.f);
-            if (s.nearest) {
-              const float* p = sample_nearest(*src, su, sv);
-              std::copy(p, p + 4, rgba);
-            } else {
-              sample_bilinear(*src, su, sv, rgba);
-            }
-          }
+          if (src) sample_source(*src, s, st, mips.pyramid(0), px, py, rgba);
           float a = src_alpha
-                        ? sample_gray(*src_alpha, px, py, s.nearest)
+                        ? sample_gray(*src_alpha, s, st, mips.pyramid(1), px, py)
                         : (src ? rgba[3] : lib::pattern_profile(lib::kDisc, px, py, 0.f, 0.f));
           a = clamp01(a * st.lum);
           if (a > best) {

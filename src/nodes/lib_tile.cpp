@@ -11,6 +11,7 @@
 #include "engine/node_registry.h"
 #include "nodes/lib_common.h"
 #include "nodes/lib_gen4_tile_core.h"
+#include "nodes/lib_mip.h"
 
 namespace mm {
 namespace {
@@ -33,6 +34,8 @@ void tile_generator(NodeContext& c) {
   const Image* background = c.input("background");
   const float px_uv = lib::pixel_uv(c);
   const TileLayout layout(p, c.pool);
+  const lib::StampMips mips(inputs, p.input_count, p.mipmap, c.pool);
+  const float fw = static_cast<float>(c.width), fh = static_cast<float>(c.height);
 
   lib::generate(c, [&](float u, float v) {
     const float bg = background ? sample_nearest(*background, u, v)[0] : background_color;
@@ -42,8 +45,10 @@ void tile_generator(NodeContext& c) {
       if (p.pattern == lib::kImage) {
         const Image* img = inputs[t.input];
         if (!img) return;
+        const lib::MipPyramid* mip = mips.pyramid(t.input);
+        const float lod = mip ? lib::stamp_lod(*img, t.hx, t.hy, t.ca, t.sa, fw, fh) : 0.f;
         float smp[4];
-        lib::sample_stamp(*img, p.nearest, qx, qy, smp);
+        lib::sample_stamp(*img, p.nearest, qx, qy, smp, mip, lod);
         prof = smp[0];
       } else {
         prof = layout.shape(t, qx, qy, px_uv);
