@@ -212,21 +212,23 @@ void ambient_occlusion_2(NodeContext& c) {
   });
 }
 
-// Decoded normal slopes: nx (right) and ny (down the image) in [-0.5, 0.5] encoded units.
+// Decoded normal slopes: nx (right) and ny (down the image) in [-0.5, 0.5] encoded units. Pooled
+// uninitialized pixel buffers, fully written here: fresh zero-filled vectors cost a page fault
+// per 4 KB and a serial zeroing pass on every call.
 struct NormalXY {
-  std::vector<float> x, y;
+  Image x, y;
 };
 NormalXY normal_xy(const Image& n, bool gl, ThreadPool& pool) {
-  NormalXY r;
-  const size_t count = n.pixel_count();
-  r.x.resize(count);
-  r.y.resize(count);
+  NormalXY r{Image::uninitialized(n.width(), n.height(), 1),
+             Image::uninitialized(n.width(), n.height(), 1)};
   const float* p = n.data();
+  float* rx = r.x.data();
+  float* ry = r.y.data();
   parallel_rows(pool, n.height(), [&](int y0, int y1) {
     for (size_t i = static_cast<size_t>(y0) * n.width(); i < static_cast<size_t>(y1) * n.width();
          ++i) {
-      r.x[i] = p[4 * i] - 0.5f;
-      r.y[i] = gl ? 0.5f - p[4 * i + 1] : p[4 * i + 1] - 0.5f;
+      rx[i] = p[4 * i] - 0.5f;
+      ry[i] = gl ? 0.5f - p[4 * i + 1] : p[4 * i + 1] - 0.5f;
     }
   });
   return r;
@@ -250,7 +252,9 @@ void curvature(NodeContext& c) {
   Image flat;
   const Image& n = normal_or_flat(c, 0, flat);
   const float intensity = finite_param(c, "intensity");
-  const NormalXY v = normal_xy(n, c.i("normal_format") == 1, c.pool);
+  const NormalXY nxy = normal_xy(n, c.i("normal_format") == 1, c.pool);
+  const float* vx = nxy.x.data();
+  const float* vy = nxy.y.data();
   const int w = c.width, h = c.height;
   const float g = 0.8f * intensity;
   Image& out = c.new_output_uninit(0);
@@ -259,7 +263,7 @@ void curvature(NodeContext& c) {
       const size_t row = static_cast<size_t>(y) * w, down = static_cast<size_t>(wr(y, h)) * w;
       float* o = out.row(y);
       for (int x = 0; x < w; ++x) {
-        const float div = (v.x[row + wr(x, w)] - v.x[row + x]) + (v.y[down + x] - v.y[row + x]);
+        const float div = (vx[row + wr(x, w)] - vx[row + x]) + (vy[down + x] - vy[row + x]);
         o[x] = clamp01(0.5f + g * div);
       }
     }
@@ -272,7 +276,9 @@ void curvature_sobel(NodeContext& c) {
   Image flat;
   const Image& n = normal_or_flat(c, 0, flat);
   const float intensity = finite_param(c, "intensity");
-  const NormalXY v = normal_xy(n, c.i("input_normal_type") == 1, c.pool);
+  const NormalXY nxy = normal_xy(n, c.i("input_normal_type") == 1, c.pool);
+  const float* vx = nxy.x.data();
+  const float* vy = nxy.y.data();
   const int w = c.width, h = c.height;
   Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, h, [&](int y0, int y1) {
@@ -282,10 +288,10 @@ void curvature_sobel(NodeContext& c) {
       float* o = out.row(y);
       for (int x = 0; x < w; ++x) {
         const int xl = wl(x, w), xr = wr(x, w);
-        const float sx = (v.x[u + xr] + 2.f * v.x[r + xr] + v.x[d + xr]) -
-                         (v.x[u + xl] + 2.f * v.x[r + xl] + v.x[d + xl]);
-        const float sy = (v.y[d + xl] + 2.f * v.y[d + x] + v.y[d + xr]) -
-                         (v.y[u + xl] + 2.f * v.y[u + x] + v.y[u + xr]);
+        const float sx = (vx[u + xr] + 2.f * vx[r + xr] + vx[d + xr]) -
+                         (vx[u + xl] + 2.f * vx[r + xl] + vx[d + xl]);
+        const float sy = (vy[d + xl] + 2.f * vy[d + x] + vy[d + xr]) -
+                         (vy[u + xl] + 2.f * vy[u + x] + vy[u + xr]);
         o[x] = clamp01(0.5f + 0.5f * intensity * (sx + sy));
       }
     }
