@@ -207,7 +207,11 @@ void blue_noise_fast(NodeContext& c) {
   const uint64_t s = lib::stream(c.seed, 251);
   const int w = c.width, h = c.height;
   const size_t n = static_cast<size_t>(w) * h;
-  std::vector<float> white(n), high(n);
+  // White and high-passed noise in pooled uninitialized buffers (fully written below): fresh
+  // zero-filled vectors cost a page fault per 4 KB and a serial zeroing pass on every call.
+  Image white_buf = Image::uninitialized(w, h, 1), high_buf = Image::uninitialized(w, h, 1);
+  float* white = white_buf.data();
+  float* high = high_buf.data();
   parallel_rows(c.pool, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < w; ++x) white[static_cast<size_t>(y) * w + x] = lib::rnd(s, x, y);
@@ -228,7 +232,9 @@ void blue_noise_fast(NodeContext& c) {
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     return high[a] < high[b] || (high[a] == high[b] && a < b);
   });
-  std::vector<float> ranked(n);
+  // Ranks in a pooled buffer too (every pixel gets one).
+  Image ranked_buf = Image::uninitialized(w, h, 1);
+  float* ranked = ranked_buf.data();
   const float inv = 1.f / static_cast<float>(n);
   for (size_t r = 0; r < n; ++r) ranked[order[r]] = (static_cast<float>(r) + 0.5f) * inv;
   Image& out = c.new_output_uninit(0);
