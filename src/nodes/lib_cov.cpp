@@ -59,10 +59,11 @@ void shape_stroke(NodeContext& c, bool gray) {
   const float wpx = std::abs(width) * 0.1f * static_cast<float>(std::min(w, h));
   // Distance to the other side of the edge: outer strokes measure from the shape, inner ones
   // from the background.
-  const std::vector<float> d = inner ? libf::distance_field(
-                                           cov, [](float v) { return v < 0.5f; }, c.pool)
-                                     : libf::distance_field(
-                                           cov, [](float v) { return v >= 0.5f; }, c.pool);
+  const Image dist = inner ? libf::distance_field(
+                                 cov, [](float v) { return v < 0.5f; }, c.pool)
+                           : libf::distance_field(
+                                 cov, [](float v) { return v >= 0.5f; }, c.pool);
+  const float* d = dist.data();
   Image stroke = Image::uninitialized(w, h, 1);
   Image& out = c.new_output_uninit(0);
   parallel_rows(c.pool, h, [&](int y0, int y1) {

@@ -277,12 +277,15 @@ inline void edt_line(const float* f, float* d, int n, std::vector<float>& ff, st
 }
 
 // Exact Euclidean distance, in pixels, from every pixel to the nearest pixel where
-// `inside(value)` holds, wrapping around both axes (infinity when there is none).
+// `inside(value)` holds, wrapping around both axes (infinity when there is none), as a gray
+// image. The field and its transpose are uninitialized pooled pixel buffers (each fully written
+// by its pass): fresh zero-filled vectors cost a page fault per 4 KB and a zeroing pass per call.
 template <class Pred>
-inline std::vector<float> distance_field(const Image& img, Pred inside, ThreadPool& pool) {
+inline Image distance_field(const Image& img, Pred inside, ThreadPool& pool) {
   const int w = img.width(), h = img.height(), c = img.channels();
   constexpr float kInf = std::numeric_limits<float>::infinity();
-  std::vector<float> g(static_cast<size_t>(w) * h);
+  Image g_buf = Image::uninitialized(w, h, 1);
+  float* g = g_buf.data();
   // Rows, then columns (through a transposed buffer so both passes read contiguously).
   parallel_rows(pool, h, [&](int y0, int y1) {
     std::vector<float> f(w), ff, z;
@@ -290,10 +293,11 @@ inline std::vector<float> distance_field(const Image& img, Pred inside, ThreadPo
     for (int y = y0; y < y1; ++y) {
       const float* r = img.row(y);
       for (int x = 0; x < w; ++x) f[x] = inside(r[x * c]) ? 0.f : kInf;
-      edt_line(f.data(), g.data() + static_cast<size_t>(y) * w, w, ff, v, z);
+      edt_line(f.data(), g + static_cast<size_t>(y) * w, w, ff, v, z);
     }
   });
-  std::vector<float> t(g.size());
+  Image t_buf = Image::uninitialized(h, w, 1);
+  float* t = t_buf.data();
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       t[static_cast<size_t>(x) * h + y] = g[static_cast<size_t>(y) * w + x];
@@ -301,7 +305,7 @@ inline std::vector<float> distance_field(const Image& img, Pred inside, ThreadPo
     std::vector<float> d(h), ff, z;
     std::vector<int> v;
     for (int x = x0; x < x1; ++x) {
-      float* col = t.data() + static_cast<size_t>(x) * h;
+      float* col = t + static_cast<size_t>(x) * h;
       edt_line(col, d.data(), h, ff, v, z);
       std::copy(d.begin(), d.end(), col);
     }
@@ -309,7 +313,7 @@ inline std::vector<float> distance_field(const Image& img, Pred inside, ThreadPo
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       g[static_cast<size_t>(y) * w + x] = std::sqrt(t[static_cast<size_t>(x) * h + y]);
-  return g;
+  return g_buf;
 }
 
 // Gray copy of channel `k` of an image (or the luma of RGB when k < 0).

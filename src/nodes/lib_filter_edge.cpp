@@ -26,17 +26,20 @@ Image coverage(const Image& in) {
 
 // Closing/opening helpers on a coverage image: grow(m, r)(p) = clamp(r + 1 - d(p, m >= 0.5)).
 Image grow(const Image& m, double r, ThreadPool& pool) {
-  const std::vector<float> d = libf::distance_field(
+  const Image dist = libf::distance_field(
       m, [](float v) { return v >= 0.5f; }, pool);
+  const float* d = dist.data();
   Image out = Image::uninitialized(m.width(), m.height(), 1);
-  for (size_t i = 0; i < d.size(); ++i) out.data()[i] = clamp01(static_cast<float>(r) + 1.f - d[i]);
+  for (size_t i = 0; i < dist.size(); ++i)
+    out.data()[i] = clamp01(static_cast<float>(r) + 1.f - d[i]);
   return out;
 }
 Image shrink(const Image& m, double r, ThreadPool& pool) {
-  const std::vector<float> d = libf::distance_field(
+  const Image dist = libf::distance_field(
       m, [](float v) { return v < 0.5f; }, pool);
+  const float* d = dist.data();
   Image out = Image::uninitialized(m.width(), m.height(), 1);
-  for (size_t i = 0; i < d.size(); ++i) out.data()[i] = clamp01(d[i] - static_cast<float>(r));
+  for (size_t i = 0; i < dist.size(); ++i) out.data()[i] = clamp01(d[i] - static_cast<float>(r));
   return out;
 }
 
@@ -185,12 +188,13 @@ void bevel(NodeContext& c) {
   const int w = c.width, h = c.height;
   const float wpx = std::max(std::abs(distance) * 0.1f * static_cast<float>(std::min(w, h)), 1e-3f);
   const bool inward = distance >= 0.f;
-  const std::vector<float> d = inward ? libf::distance_field(
-                                            in, [](float v) { return v < 0.5f; }, c.pool)
-                                      : libf::distance_field(
-                                            in, [](float v) { return v >= 0.5f; }, c.pool);
+  const Image dist = inward ? libf::distance_field(
+                                  in, [](float v) { return v < 0.5f; }, c.pool)
+                            : libf::distance_field(
+                                  in, [](float v) { return v >= 0.5f; }, c.pool);
+  const float* d = dist.data();
   Image height = Image::uninitialized(w, h, 1);
-  for (size_t i = 0; i < d.size(); ++i) {
+  for (size_t i = 0; i < dist.size(); ++i) {
     const bool inside = in.data()[i] >= 0.5f;
     // Distances are to the nearest pixel centre across the edge: the edge lies half a pixel off.
     float t;
@@ -333,11 +337,12 @@ void shape_glow(NodeContext& c, bool gray) {
   Image e = Image::uninitialized(w, h, 1);
   const float k = 1.f / std::max(1.f - spread, 1e-3f);
   if (precise) {
-    const std::vector<float> d = inner ? libf::distance_field(
-                                             s.coverage, [](float v) { return v < 0.5f; }, c.pool)
-                                       : libf::distance_field(
-                                             s.coverage, [](float v) { return v >= 0.5f; }, c.pool);
-    for (size_t i = 0; i < d.size(); ++i) {
+    const Image dist = inner ? libf::distance_field(
+                                   s.coverage, [](float v) { return v < 0.5f; }, c.pool)
+                             : libf::distance_field(
+                                   s.coverage, [](float v) { return v >= 0.5f; }, c.pool);
+    const float* d = dist.data();
+    for (size_t i = 0; i < dist.size(); ++i) {
       const bool in_shape = s.coverage.data()[i] >= 0.5f;
       const float t =
           (inner != in_shape) ? 0.f : clamp01(1.f - (d[i] - 0.5f) / std::max(wpx, 1e-3f));
