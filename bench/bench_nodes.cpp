@@ -161,8 +161,9 @@ void register_node_benchmarks() {
   for (const char* name :
        {"blur_hq_grayscale", "blur_hq", "slope_blur_grayscale", "slope_blur",
         "non_uniform_blur_grayscale", "non_uniform_blur", "hbao", "ambient_occlusion_2",
-        "curvature", "curvature_sobel", "curvature_smooth", "blue_noise_fast", "tile_generator",
-        "tile_sampler", "cells_1", "perlin_noise", "fractal_sum_base", "clouds_2"}) {
+        "curvature", "curvature_sobel", "curvature_smooth", "blue_noise_fast",
+        "shape_stroke_grayscale", "tile_generator", "tile_sampler", "cells_1", "perlin_noise",
+        "fractal_sum_base", "clouds_2"}) {
     if (!Catalog::builtin().find(name) || !find_node_impl(name)) continue;
     std::string n = name;
     benchmark::RegisterBenchmark(("BM_lib/" + n).c_str(),
