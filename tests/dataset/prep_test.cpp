@@ -64,32 +64,44 @@ Graph mix_subgraph() {
   return s;
 }
 
-// Instance node of graph "mix" of the same package.
-Node mix_instance(const std::string& id) {
+// The definition an instance node of graph `graph` of `package` carries: the given inputs,
+// colour outputs and parameters, then the common parameters.
+std::shared_ptr<NodeDef> sub_graph_def(const std::string& package, const std::string& graph,
+                                       const std::vector<std::string>& inputs,
+                                       const std::vector<std::string>& outputs,
+                                       const std::vector<ParamDef>& params = {}) {
   auto d = std::make_shared<NodeDef>();
-  d->name = "?himself/mix";
+  d->name = package + "/" + graph;
   d->kind = NodeKind::Library;
-  d->sbs_package = "?himself";
-  d->sbs_graph = "mix";
-  d->label = "mix";
+  d->sbs_package = package;
+  d->sbs_graph = graph;
+  d->label = graph;
   d->category = "custom";
   d->doc = "test";
-  for (const char* in : {"fg", "bg"}) {
-    PortDef p;
-    p.name = in;
-    d->inputs.push_back(p);
+  for (const std::string& in : inputs) {
+    PortDef port;
+    port.name = in;
+    d->inputs.push_back(port);
   }
-  PortDef o;
-  o.name = "out";
-  o.type = PortType::Color;
-  d->outputs.push_back(o);
+  for (const std::string& out : outputs) {
+    PortDef port;
+    port.name = out;
+    port.type = PortType::Color;
+    d->outputs.push_back(port);
+  }
+  d->params = params;
+  for (const auto& c : Catalog::builtin().common_params()) d->params.push_back(c);
+  return d;
+}
+
+// Instance node of graph "mix" of the same package.
+Node mix_instance(const std::string& id) {
   ParamDef k;
   k.name = "k";
   k.type = ValueType::Float;
   k.default_value = 0.f;
   k.doc = "test";
-  d->params.push_back(k);
-  for (const auto& c : Catalog::builtin().common_params()) d->params.push_back(c);
+  auto d = sub_graph_def("?himself", "mix", {"fg", "bg"}, {"out"}, {k});
   Node n;
   n.id = id;
   n.type = d->name;
@@ -333,21 +345,7 @@ Package sizes_package(Param size) {
   Package p;
   p.identifier = "pkg";
   p.dependencies.push_back({"?himself", "1"});
-  auto d = std::make_shared<NodeDef>();
-  d->name = "?himself/sizes";
-  d->kind = NodeKind::Library;
-  d->sbs_package = "?himself";
-  d->sbs_graph = "sizes";
-  d->label = "sizes";
-  d->category = "custom";
-  d->doc = "test";
-  for (const char* o : {"o_rel", "o_abs", "o_b"}) {
-    PortDef port;
-    port.name = o;
-    port.type = PortType::Color;
-    d->outputs.push_back(port);
-  }
-  for (const auto& c : Catalog::builtin().common_params()) d->params.push_back(c);
+  auto d = sub_graph_def("?himself", "sizes", {}, {"o_rel", "o_abs", "o_b"});
   Node inst;
   inst.id = "sizes_1";
   inst.type = d->name;
@@ -644,19 +642,7 @@ TEST(Prep, RejectsMissingDependency) {
 
 // Graph "main": a library instance of `package`/`graph` (not in the catalog) into baseColor.
 Package library_reference_package(const std::string& package, const std::string& graph) {
-  auto d = std::make_shared<NodeDef>();
-  d->name = package + "/" + graph;
-  d->kind = NodeKind::Library;
-  d->sbs_package = package;
-  d->sbs_graph = graph;
-  d->label = graph;
-  d->category = "custom";
-  d->doc = "test";
-  PortDef o;
-  o.name = "basecolor";
-  o.type = PortType::Color;
-  d->outputs.push_back(o);
-  for (const auto& c : Catalog::builtin().common_params()) d->params.push_back(c);
+  auto d = sub_graph_def(package, graph, {}, {"basecolor"});
   Node n;
   n.id = "ref_1";
   n.type = d->name;

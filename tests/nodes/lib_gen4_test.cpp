@@ -474,12 +474,7 @@ TEST(LibGen4Corpus, InstancesBindToTheCatalog) {
     if (n.type == "tile_generator_color" && n.inputs.count("pattern_input_1")) legacy_source = true;
   };
   const CorpusBinding b = corpus_binding(q);
-  EXPECT_TRUE(b.missing.empty()) << b.missing.size() << " missing, first " << b.missing[0];
-  EXPECT_TRUE(b.unread.empty()) << b.unread.size() << " unread, first " << b.unread[0];
-  for (const auto& [name, count] : want)
-    EXPECT_GE(b.bound_count(name), count) << name;
-  EXPECT_TRUE(b.unbound.empty()) << b.unbound.size() << " unbound, first "
-                                 << (b.unbound.empty() ? "" : b.unbound[0]);
+  expect_bound(b, want);
   EXPECT_TRUE(legacy_source) << "the legacy Source slot did not map to pattern_input_1";
 }
 

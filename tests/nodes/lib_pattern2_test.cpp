@@ -457,12 +457,7 @@ TEST(LibPattern2Corpus, InstancesBindToTheCatalog) {
   for (const auto& [name, count] : want) q.types.push_back(name);
   q.files.assign(std::begin(files), std::end(files));
   const CorpusBinding b = corpus_binding(q);
-  EXPECT_TRUE(b.missing.empty()) << b.missing.size() << " missing, first " << b.missing[0];
-  EXPECT_TRUE(b.unread.empty()) << b.unread.size() << " unread, first " << b.unread[0];
-  for (const auto& [name, count] : want)
-    EXPECT_GE(b.bound_count(name), count) << name;
-  EXPECT_TRUE(b.unbound.empty()) << b.unbound.size() << " unbound, first "
-                                 << (b.unbound.empty() ? "" : b.unbound[0]);
+  expect_bound(b, want);
 }
 
 }  // namespace

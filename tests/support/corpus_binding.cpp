@@ -1,5 +1,7 @@
 #include "support/corpus_binding.h"
 
+#include <gtest/gtest.h>
+
 #include "core/diagnostic.h"
 #include "sbs/sbs_reader.h"
 
@@ -47,6 +49,14 @@ CorpusBinding corpus_binding(const CorpusBindingQuery& q) {
         }
   }
   return out;
+}
+
+void expect_bound(const CorpusBinding& b, const std::map<std::string, size_t>& at_least) {
+  EXPECT_TRUE(b.missing.empty()) << b.missing.size() << " missing, first " << b.missing[0];
+  EXPECT_TRUE(b.unread.empty()) << b.unread.size() << " unread, first " << b.unread[0];
+  for (const auto& [type, count] : at_least) EXPECT_GE(b.bound_count(type), count) << type;
+  EXPECT_TRUE(b.unbound.empty()) << b.unbound.size() << " unbound, first "
+                                 << (b.unbound.empty() ? "" : b.unbound[0]);
 }
 
 }  // namespace mm::test

@@ -41,4 +41,8 @@ struct CorpusBindingQuery {
 // Reads the files (resource paths outside a package allowed: only node types are looked at).
 CorpusBinding corpus_binding(const CorpusBindingQuery& q);
 
+// gtest expectations: every listed file was read, each type has at least its count of bound
+// instances, and no instance of the wanted graphs stayed custom.
+void expect_bound(const CorpusBinding& b, const std::map<std::string, size_t>& at_least);
+
 }  // namespace mm::test
