@@ -171,7 +171,11 @@ void register_node_benchmarks() {
         ->Arg(512)
         ->Arg(2048)
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+        ->UseRealTime()
+        // At 2048² one call outlasts the minimum time: a single sample would carry the
+        // machine's noise into the growth figure; the report takes the median of five.
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
   }
   // Radius independence of the blurs.
   for (const char* name : {"blur", "dirmotionblur"}) {

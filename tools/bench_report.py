@@ -4,6 +4,7 @@
 Every ratio in the report compares numbers of the same run on the same machine.
 """
 import json
+import re
 import platform
 import subprocess
 import sys
@@ -34,7 +35,12 @@ def main(path):
     ctx = data["context"]
     runs = {}
     for b in data["benchmarks"]:
-        if b.get("run_type") == "aggregate" or b.get("error_occurred"):
+        if b.get("error_occurred"):
+            continue
+        if b.get("run_type") == "aggregate":
+            # Repeated benchmarks (the heavy library nodes) stand for their median.
+            if b.get("aggregate_name") == "median":
+                runs[re.sub(r"/repeats:\d+", "", b["run_name"])] = b
             continue
         runs[b["name"]] = b
     out = []
@@ -135,7 +141,9 @@ def main(path):
         w("Each node at its default parameters on the same smooth, tiling input picture at both sizes "
           "(a few periodic waves in UV: white noise would be a different picture at each size, with "
           "slopes in UV that grow with the size). 2048² has 16x the pixels of 512²; "
-          "`growth` = time at 2048² / time at 512² (expected at most ~20x: cost linear in the pixels).")
+          "`growth` = time at 2048² / time at 512² (expected at most ~20x: cost linear in the pixels). "
+          "Times are the median of five repetitions: at 2048² a single call is a single sample, and "
+          "this virtual machine's speed varies by up to a third from one call to the next.")
         w("")
         w("HBAO cannot be exactly linear: it samples one mip level more per doubling of the size "
           "(levels 0 .. log2(N) - 2, 8 at 512², 10 at 2048²: 16 x 10 / 8 = 20x). Slope Blur's step "
@@ -143,7 +151,9 @@ def main(path):
           "lands somewhere else in the image; on this smooth Effect the taps stay coherent and "
           "its growth is linear. (It grew 27-51x while its tap arrays were fresh zero-filled "
           "vectors: a page fault per 4 KB and a serial zeroing pass on every call, worse at "
-          "2048² where the two threads' faults contend; they are pooled pixel buffers now.)")
+          "2048² where the two threads' faults contend; they are pooled pixel buffers now.) Blue "
+          "Noise Fast ranks its pixels with a sort, n log n: 16 x 22 / 18 = 19.6x before memory "
+          "effects.")
         w("")
         w("| node | 512² ms | 2048² ms | growth | per-pixel cost 2048² / 512² |")
         w("|---|---|---|---|---|")
