@@ -7,7 +7,7 @@ category: filter
 doc: Lights a colour image by a heightmap like Emboss and adds a glossy highlight on the lit slopes.
 note: >-
   The atomic Emboss lighting (slopes of Height by backward differences times Intensity x size /
-  256, light from LightAngle turns: lit slopes add HighlightColor, unlit ones pull towards
+  256, the light travelling along LightAngle turns as in Emboss (0 comes from the left): lit slopes add HighlightColor, unlit ones pull towards
   ShadowColor) plus our gloss term Gloss x 2 x min(lit, 1)^2 x HighlightColor. Designer's gloss
   shaping is not public [uncertain]. Alpha passes through.
 inputs:
@@ -25,4 +25,4 @@ params:
   - {name: Intensity, type: float, default: 5, min: 0, max: 50,
      doc: "Relief strength"}
   - {name: LightAngle, type: float, default: 0, min: 0, max: 1,
-     doc: "Direction of the light, in turns"}
+     doc: "Direction the light travels, in turns (0 comes from the left)"}

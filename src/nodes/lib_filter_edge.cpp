@@ -255,8 +255,10 @@ void emboss_with_gloss(NodeContext& c) {
         float lit = 0.f;
         if (hm) {
           const float hc = *hm->at(x, y);
-          lit = -(ax * (hc - *hm->at(x == 0 ? w - 1 : x - 1, y)) +
-                  ay * (hc - *hm->at(x, wrap_index(y - 1, h))));
+          // The atomic Emboss's orientation: lit where the height rises along the light's
+          // direction of travel.
+          lit = ax * (hc - *hm->at(x == 0 ? w - 1 : x - 1, y)) +
+                ay * (hc - *hm->at(x, wrap_index(y - 1, h)));
         }
         const float pos = std::max(lit, 0.f), neg = std::max(-lit, 0.f);
         const float spec = gloss * 2.f * std::min(pos, 1.f) * std::min(pos, 1.f);

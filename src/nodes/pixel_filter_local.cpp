@@ -123,7 +123,8 @@ void emboss_row(const float* base, const float* hrow, const float* hup, float* o
                 float ax, float ay, const float* hl, const float* sh) {
   auto px = [&](int x, int xl) {
     float hc = hrow[x];
-    float lit = -(ax * (hc - hrow[xl]) + ay * (hc - hup[x]));
+    // Lit where the height rises along the light's direction of travel (see emboss()).
+    float lit = ax * (hc - hrow[xl]) + ay * (hc - hup[x]);
     float pos = std::max(lit, 0.f), neg = std::max(-lit, 0.f);
     constexpr int kShaded = C == 1 ? 1 : 3;
     for (int ch = 0; ch < kShaded; ++ch)
@@ -143,6 +144,9 @@ void emboss(NodeContext& c) {
   const Image* base = c.input("input1");
   const Image* hm = c.input("inputgradient");
   const bool wx = pixel::tiles_x(c), wy = pixel::tiles_y(c);
+  // The light travels along (cos, sin) of the angle in y-down image space: at 0 it comes from
+  // the left, and slopes rising to the right face it. DiffMat and Adobe's MATch code agree on
+  // this orientation (shared/reference/atomic_nodes.md, section 9).
   // Light components folded with the per-axis slope scale (intensity at 256 pixels).
   const float ax = std::cos(angle) * intensity * static_cast<float>(w) / 256.f;
   const float ay = std::sin(angle) * intensity * static_cast<float>(h) / 256.f;

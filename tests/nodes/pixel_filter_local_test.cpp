@@ -163,22 +163,29 @@ TEST(PixelEmboss, FlatHeightKeepsTheInput) {
 }
 
 TEST(PixelEmboss, LitAndShadowedSlopes) {
-  // Height rising to the right: lit by a light on the left (0.5 turn), shadowed from the right.
+  // Height rising to the right (slope 0.01 per pixel). The light travels along the angle: at 0
+  // it comes from the left, so the slope faces it and takes the highlight; at 0.5 it comes from
+  // the right and the slope is in shadow. Analytic: w = slope x intensity x size / 256.
   NodeRun r;
   r.type = "emboss";
   r.inputs["input1"] = solid(8, 8, {0.5f});
   r.inputs["inputgradient"] = gray_image(8, 8, [](int x, int) { return 0.01f * x; });
-  r.params["intensity"] = 320.f;  // per-pixel slope scale 10: |w| = 0.1
+  r.params["intensity"] = 320.f;  // per-pixel slope scale 320 x 8 / 256 = 10: |w| = 0.1
   Image out = r.run();
-  for (int x = 1; x < 8; ++x) expect_px(out, x, 1, {0.4f});  // shadow 0: darkened by 0.1
+  for (int x = 1; x < 8; ++x) expect_px(out, x, 1, {0.6f});  // highlight 1: brightened by 0.1
   r.params["lightangle"] = 0.5f;
   out = r.run();
-  for (int x = 1; x < 8; ++x) expect_px(out, x, 1, {0.6f});  // highlight 1: brightened
+  for (int x = 1; x < 8; ++x) expect_px(out, x, 1, {0.4f});  // shadow 0: darkened by 0.1
+  r.params["lightangle"] = 0.f;
   r.params["highlightcolor"] = Float4{0.5f, 0.5f, 0.5f, 1.f};
   expect_px(r.run(), 4, 4, {0.55f});
-  // A light from below (0.25 turn) sees no slope along x.
+  // A light travelling down the image (0.25 turn) sees no slope along x ...
   r.params["lightangle"] = 0.25f;
   expect_px(r.run(), 4, 4, {0.5f}, 1e-6f);
+  // ... and lights a height rising downwards: a light from above.
+  r.params["highlightcolor"] = Float4{1.f, 1.f, 1.f, 1.f};
+  r.inputs["inputgradient"] = gray_image(8, 8, [](int, int y) { return 0.01f * y; });
+  expect_px(r.run(), 4, 4, {0.6f}, 1e-5f);
 }
 
 TEST(PixelEmboss, ColorTintsRgbAndKeepsAlpha) {
@@ -188,6 +195,7 @@ TEST(PixelEmboss, ColorTintsRgbAndKeepsAlpha) {
   r.inputs["inputgradient"] = gray_image(8, 8, [](int x, int) { return 0.01f * x; });
   r.params["intensity"] = 320.f;
   r.params["shadowcolor"] = Float4{0.f, 0.5f, 1.f, 0.f};
+  r.params["lightangle"] = 0.5f;  // from the right: the slope is in shadow
   // w = -0.1: out = in + 0.1 (shadow - 1)
   expect_px(r.run(), 3, 3, {0.4f, 0.45f, 0.5f, 0.7f});
 }
