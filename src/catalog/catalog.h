@@ -89,6 +89,9 @@ struct NodeDef {
   std::string mode_param;
   PortType variant_default = PortType::Color;
   std::string implementation_note;  // where our algorithm departs from or guesses Substance's
+  // Custom interfaces only: why nodes of this type cannot execute (an instance whose package
+  // could not be found, an interface that fits no catalog version); the engine reports it.
+  std::string unavailable;
 
   const ParamDef* find_param(std::string_view name) const;
   const PortDef* find_input(std::string_view name) const;

@@ -187,14 +187,35 @@ const std::vector<CliOption>& build_table() {
 
       {{"--package-path"},
        "DIR",
-       "a folder searched (recursively) for the source X.sbs of a dependency on X.sbsar or on a "
-       "missing X.sbs (exact file name; two matches are an error), where dependency paths may "
-       "lead; repeatable",
-       {"prep", "coverage", "convert", "info", "render"},
+       "a folder searched (recursively, by exact file name) for a dependency not found where the "
+       "package says: the source X.sbs of a dependency on X.sbsar or a missing X.sbs, and bitmaps "
+       "saved on another machine; repeatable",
+       {"prep", "coverage", "info", "render", "viz", "report"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --package-path: empty path");
          o.package_paths.push_back(v);
        }},
+      {{"--sandbox"},
+       "DIR",
+       "confine every file read (the package, its dependencies, bitmaps, fonts) to DIR and the "
+       "--package-path folders, for packages you do not trust; repeatable",
+       {"render", "validate", "viz", "report", "convert", "info"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --sandbox: empty path");
+         o.sandbox.push_back(v);
+       }},
+      {{"--strict"},
+       "",
+       "exit status 1 when any graph or output could not be rendered (default: only when "
+       "nothing rendered)",
+       {"render"},
+       [](CliOptions& o, const std::string&) { o.strict = true; }},
+      {{"--list"},
+       "",
+       "for each graph: its outputs, inputs, the dependencies it uses and whether it renders "
+       "(evaluated at --size, nothing written)",
+       {"render"},
+       [](CliOptions& o, const std::string&) { o.list = true; }},
       {{"--exclude-split"},
        "FILE",
        "a split file (materials/split.yaml) whose held-out materials are never trained on",

@@ -38,9 +38,9 @@ struct CliOptions {
   std::string previews;                   // --previews: directory of per-node PNGs
 
   // viz, report: the graph picture (src/viz)
-  bool svg = false;         // --svg
-  int max_tokens = 6144;    // --max-tokens: vision tokens of 28x28 pixels
-  bool no_previews = false; // --no-previews
+  bool svg = false;          // --svg
+  int max_tokens = 6144;     // --max-tokens: vision tokens of 28x28 pixels
+  bool no_previews = false;  // --no-previews
 
   // catalog
   bool json = false;
@@ -51,6 +51,10 @@ struct CliOptions {
 
   // prep, coverage, convert, info, render
   std::vector<std::string> package_paths;  // --package-path DIR, repeatable
+  // render, validate, viz, report, coverage: folders reads are confined to (--sandbox DIR)
+  std::vector<std::string> sandbox;
+  bool strict = false;  // render: exit 1 when any graph or output failed (--strict)
+  bool list = false;    // render: describe each graph instead of writing files (--list)
 
   // train
   std::string exclude_split;  // --exclude-split FILE
@@ -60,21 +64,21 @@ struct CliOptions {
   int port = 8080;                 // --port (0: any free port)
 
   // serve, generate
-  std::string model;               // --model: embedded model file (empty: the default model)
+  std::string model;  // --model: embedded model file (empty: the default model)
 
   // generate: node-by-node synthesis (src/synth/search.h)
-  std::string target;           // --target: image of the material to reproduce
-  std::string server;           // --server URL of an OpenAI-compatible API
-  std::string model_name;       // --model-name on that server
-  std::string server_flavour = "openai";      // --server-flavour: which grammar field it takes
+  std::string target;                          // --target: image of the material to reproduce
+  std::string server;                          // --server URL of an OpenAI-compatible API
+  std::string model_name;                      // --model-name on that server
+  std::string server_flavour = "openai";       // --server-flavour: which grammar field it takes
   std::string api_key_env = "OPENAI_API_KEY";  // --api-key-env: variable holding the API key
   bool completions = false;                    // --completions: text mode via /v1/completions
-  std::string synth_mode = "mixed";  // --mode: text | mixed | graph
-  int num = 1;                  // --num: samples
-  bool no_tree_search = false;  // --no-tree-search: the whole-graph baseline
-  int max_nodes = 128;          // --max-nodes
-  double time_limit = 300;      // --time-limit: seconds per sample
-  int beam = 3;                 // --beam: partial graphs kept (with --target)
+  std::string synth_mode = "mixed";            // --mode: text | mixed | graph
+  int num = 1;                                 // --num: samples
+  bool no_tree_search = false;                 // --no-tree-search: the whole-graph baseline
+  int max_nodes = 128;                         // --max-nodes
+  double time_limit = 300;                     // --time-limit: seconds per sample
+  int beam = 3;                                // --beam: partial graphs kept (with --target)
 };
 
 struct CliOption {

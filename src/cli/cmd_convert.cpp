@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli/cli.h"
+#include "cli/cli_util.h"
 #include "compact/compact.h"
 #include "core/file_util.h"
 #include "sbs/sbs_reader.h"
@@ -28,9 +29,9 @@ int run_convert(const CliOptions& o) {
   Format fin = format_of(in), fout = format_of(out);
   Package pkg;
   if (fin == Format::Sbs) {
-    SbsReadOptions ro;  // dependency paths may lead into the package path
-    for (const auto& d : o.package_paths) ro.search_paths.emplace_back(d);
-    pkg = read_sbs_file(in, ro);
+    // References to dependencies and bitmaps are transcribed, never followed.
+    if (!o.sandbox.empty()) cli::open_options(o).policy.check(in, "package");
+    pkg = read_sbs_file(in);
   } else {
     pkg = read_compact_package(read_file(in), Catalog::builtin(), in);
   }
@@ -63,11 +64,11 @@ Subcommand make_convert() {
   Subcommand c;
   c.name = "convert";
   c.summary = "convert between .sbs and CompactSBS (.yaml)";
-  c.usage = "IN OUT [--graph NAME] [--package-path DIR]...";
+  c.usage = "IN OUT [--graph NAME]";
   c.details =
       "The direction follows the extensions (.sbs, .yaml); .sbs to .sbs rewrites a package in "
-      "the current format. Without --graph the whole package is converted. An .sbs whose "
-      "dependency paths leave its folder reads when they lead under a --package-path folder.";
+      "the current format. Without --graph the whole package is converted. Dependencies and "
+      "bitmaps are\ncopied as references: they are never read.";
   c.example = "multimat convert material.sbs material.yaml";
   c.run = run_convert;
   return c;

@@ -2,6 +2,7 @@
 // Markdown page on standard output.
 #include <cstdio>
 
+#include "app/package_open.h"
 #include "cli/cli.h"
 #include "cli/cli_util.h"
 #include "dataset/coverage.h"
@@ -16,6 +17,15 @@ int run_coverage_cmd(const CliOptions& o) {
   for (const auto& p : o.package_paths) opts.package_paths.emplace_back(p);
   const bool show = cli::progress_enabled(o.quiet);
   if (show) opts.progress = [](const std::string& line) { cli::progress(true, line); };
+  // Bitmaps load as `render` loads them.
+  const app::OpenOptions oo = cli::open_options(o);
+  opts.resource_loader = [oo](const std::filesystem::path& file, const Package& package) {
+    app::OpenedPackage pkg;
+    pkg.file = file;
+    pkg.package = package;
+    pkg.options = oo;
+    return app::resource_loader(pkg);
+  };
   CoverageReport r = run_coverage(opts);
   std::string md = coverage_markdown(r, opts);
   std::fwrite(md.data(), 1, md.size(), stdout);

@@ -21,8 +21,10 @@ int run_report(const CliOptions& o) {
   const fs::path graph_path = o.positional[0];
   const std::string file = graph_path.string();
   const bool show = cli::progress_enabled(o.quiet);
-  const cli::LoadedGraph loaded = cli::load_graph(graph_path, o.graph);
-  const Graph& g = loaded.graph();
+  const app::OpenedPackage pkg = app::open_package(graph_path, cli::open_options(o));
+  const app::RunnableGraph rg = app::runnable_graph(pkg, pkg.pick(o.graph));
+  const Graph& g = rg.graph;
+  cli::print_diagnostics(rg.diagnostics);
   const Catalog& cat = Catalog::builtin();
   if (cli::report_validation_errors(g, file)) return kExitBadInput;
 
@@ -38,9 +40,7 @@ int run_report(const CliOptions& o) {
   eo.seed = o.seed;
   const int size = o.size.value_or(512);
   eo.size_log2 = Int2{cli::log2_ceil(size), cli::log2_ceil(size)};
-  eo.load_resource = cli::make_resource_loader(graph_path, loaded.package);
-  eo.functions = &loaded.package.functions;
-  eo.resource_dir = graph_path.has_parent_path() ? graph_path.parent_path().string() : ".";
+  app::bind_sources(eo, pkg, rg);
   cli::progress(show, "evaluating " + file + " (" + std::to_string(g.nodes.size()) + " nodes)");
   Engine engine(cat);
   const EvalResult result = engine.evaluate(g, eo);

@@ -11,8 +11,8 @@ namespace {
 int run_validate(const CliOptions& o) {
   if (o.positional.size() != 1) throw UsageError("validate takes one GRAPH file");
   const std::string file = o.positional[0];
-  const cli::LoadedGraph loaded = cli::load_graph(file, o.graph);
-  const Graph& g = loaded.graph();
+  const app::OpenedPackage pkg = app::open_package(file, cli::open_options(o));
+  const Graph& g = pkg.package.graphs[pkg.pick(o.graph)];
   Diagnostics diags = validate(g, Catalog::builtin());
   for (auto& d : diags)
     if (d.file.empty()) d.file = file;

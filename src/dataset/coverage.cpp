@@ -58,7 +58,7 @@ struct Outcome {
   bool executed = false;
   std::string category;  // empty: classified from the reason
   std::string reason;
-  KindCount pp, vp, fx;
+  KindCount pp, vp, fx, out;
 };
 
 std::string serialize(const Outcome& o) {
@@ -69,6 +69,7 @@ std::string serialize(const Outcome& o) {
   s << "pp\t" << o.pp.total << "\t" << o.pp.executed << "\n";
   s << "vp\t" << o.vp.total << "\t" << o.vp.executed << "\n";
   s << "fx\t" << o.fx.total << "\t" << o.fx.executed << "\n";
+  s << "out\t" << o.out.total << "\t" << o.out.executed << "\n";
   s << "end\n";
   return s.str();
 }
@@ -97,6 +98,8 @@ bool deserialize(const std::string& text, Outcome& o) {
       counts(o.vp);
     else if (key == "fx")
       counts(o.fx);
+    else if (key == "out")
+      counts(o.out);
     else if (key == "end")
       end = true;
   }
@@ -106,7 +109,8 @@ bool deserialize(const std::string& text, Outcome& o) {
 // `own`: ids of the nodes counted by kind (null: all); an inlined graph counts only the nodes of
 // the graph as read, not those of its sub-graphs.
 Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
-                      const std::vector<FunctionDef>* functions, const std::set<std::string>* own) {
+                      const std::vector<FunctionDef>* functions, const std::set<std::string>* own,
+                      const ResourceLoader& loader) {
   Outcome o;
   const Catalog& cat = Catalog::builtin();
   ThreadPool pool(opts.threads);
@@ -116,28 +120,19 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
   eo.keep_intermediates = false;  // only whether each node ran is read
   eo.pool = &pool;
   eo.functions = functions;  // the package's own function graphs
-  eo.load_resource = [](const std::string& path) -> ImagePtr {
+  eo.load_resource = loader ? loader : [](const std::string& path) -> ImagePtr {
     throw UserError("", "", "resource '" + path + "' is not loaded by the coverage run");
   };
   Engine engine(cat);
   EvalResult r = engine.evaluate(g, eo);
-  // An output without a usage (common in graphs as read, which prep would drop or rename)
-  // does not stop anything from executing: its error is not counted.
-  auto is_output = [&](const std::string& id) {
-    const Node* n = g.find(id);
-    return n && n->type == "output";
-  };
-  auto ignorable = [&](const Diagnostic& d) {
-    return d.field == "params.usage" && is_output(d.node);
-  };
   // A static problem (validation) is named as such; the engine reports those first.
   for (const auto& d : validate(g, cat, nullptr, {false}))
-    if (d.severity == Severity::Error && !ignorable(d)) {
+    if (d.severity == Severity::Error) {
       o.category = "invalid graph";
       break;
     }
   for (const auto& d : r.diagnostics)
-    if (d.severity == Severity::Error && !ignorable(d)) {
+    if (d.severity == Severity::Error) {
       Diagnostic c = d;
       c.file.clear();
       c.graph.clear();
@@ -148,6 +143,11 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
   for (size_t i = 0; i < g.nodes.size(); ++i)
     if (g.nodes[i].type != "output" && (i >= r.nodes.size() || !r.nodes[i].ok)) all_ran = false;
   o.executed = o.reason.empty() && all_ran;
+  for (size_t i = 0; i < g.nodes.size(); ++i)
+    if (g.nodes[i].type == "output") {
+      ++o.out.total;
+      o.out.executed += i < r.nodes.size() && r.nodes[i].ok;
+    }
   if (!o.executed && o.reason.empty()) o.reason = "evaluation failed";
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     if (own && !own->count(g.nodes[i].id)) continue;
@@ -168,21 +168,21 @@ Outcome evaluate_here(const Graph& g, const CoverageOptions& opts,
 // forking is safe.
 Outcome evaluate_isolated(const Graph& g, const CoverageOptions& opts,
                           const std::vector<FunctionDef>* functions,
-                          const std::set<std::string>* own = nullptr) {
+                          const std::set<std::string>* own, const ResourceLoader& loader) {
   int fds[2];
-  if (pipe(fds) != 0) return evaluate_here(g, opts, functions, own);
+  if (pipe(fds) != 0) return evaluate_here(g, opts, functions, own, loader);
   std::fflush(nullptr);
   pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
     close(fds[1]);
-    return evaluate_here(g, opts, functions, own);
+    return evaluate_here(g, opts, functions, own, loader);
   }
   if (pid == 0) {
     close(fds[0]);
     std::string text;
     try {
-      text = serialize(evaluate_here(g, opts, functions, own));
+      text = serialize(evaluate_here(g, opts, functions, own, loader));
     } catch (const std::exception& e) {
       Outcome o;
       o.reason = std::string("internal error: ") + e.what();
@@ -255,6 +255,7 @@ CoverageRow row_of(const std::string& file, const Graph& g, bool prepped, const 
   r.pixel_processors = o.pp;
   r.value_processors = o.vp;
   r.fxmaps = o.fx;
+  r.outputs = o.out;
   return r;
 }
 
@@ -297,6 +298,7 @@ void count_kinds(const Graph& g, CoverageRow& row) {
     if (n.type == "pixelprocessor") ++row.pixel_processors.total;
     if (n.type == "valueprocessor") ++row.value_processors.total;
     if (n.type == "fxmaps") ++row.fxmaps.total;
+    if (n.type == "output") ++row.outputs.total;
   }
 }
 
@@ -321,9 +323,9 @@ void for_each_fn_node(const Package& pkg, F&& f) {
 // package without its source, or a function of a package that cannot be found.
 void plain_reason(Outcome& o, const Package* pkg, const PackageSearchPath& search) {
   const std::string where = search.empty() ? "no package path set" : "not in the corpus";
-  // "needs compiled package X.sbsar; no 'X.sbs' under the package path"
-  if (auto at = o.reason.find("needs compiled package "); at != std::string::npos) {
-    auto end = o.reason.find(';', at);
+  // "compiled dependency, no source found: ../dist/X.sbsar (no X.sbs beside it ...)"
+  if (auto at = o.reason.find("compiled dependency, no source found: "); at != std::string::npos) {
+    auto end = o.reason.find(" (", at);
     std::string head = o.reason.substr(at, end == std::string::npos ? std::string::npos : end - at);
     o.category = "needs a package";
     o.reason = head + ", " + where;
@@ -372,6 +374,7 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
     bool inlined = false;  // raw graph with its local sub-graphs inlined (in `prepared`)
     std::string inline_category, inline_reason;  // why they could not be inlined
     const Package* package = nullptr;
+    fs::path path;  // the file, for its bitmaps
   };
   std::vector<Job> jobs;
   for (const CorpusFile& f : set.files()) {
@@ -414,6 +417,7 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
         j.graph = &g;
         j.functions = &set.functions_with_dependencies(*pp);
         j.package = pp->package;
+        j.path = f.path;
         if (std::any_of(g.nodes.begin(), g.nodes.end(), is_local_sub_graph)) {
           PrepGraphOptions io;
           io.foreign_functions = true;  // evaluated with the dependencies' functions
@@ -421,6 +425,8 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
           // 64-node Shape_to_RectData test inlines to several thousand nodes); the bound is
           // 8 x max_nodes, and the child's time limit and memory budget still apply.
           io.max_nodes = 4096;
+          // As render: an instance that cannot be inlined fails alone, not the whole graph.
+          io.keep_uninlinable = true;
           PrepGraphResult ir = inline_sub_graphs(*pp, g, loader, io);
           if (ir.kept) {
             j.prepared = std::move(ir.graph);
@@ -448,7 +454,9 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
       std::set<std::string> own;
       if (j.inlined)
         for (const Node& n : j.graph->nodes) own.insert(n.id);
-      o = evaluate_isolated(g, opts, j.functions, j.inlined ? &own : nullptr);
+      ResourceLoader rl;
+      if (opts.resource_loader && j.package) rl = opts.resource_loader(j.path, *j.package);
+      o = evaluate_isolated(g, opts, j.functions, j.inlined ? &own : nullptr, rl);
     }
     if (!o.executed) plain_reason(o, j.package, set.package_path());
     CoverageRow row = row_of(j.file, g, j.prepped, o);
@@ -521,6 +529,48 @@ void reason_table(std::ostringstream& s, const std::vector<CoverageRow>& rows) {
   s << "\n";
 }
 
+// Per file: graphs read, graphs whose outputs all render, output files `render` writes, and
+// the reason of each graph that does not render completely.
+void file_table(std::ostringstream& s, const CoverageReport& r) {
+  struct PerFile {
+    int graphs = 0, rendered = 0, outputs = 0, written = 0;
+    std::vector<std::string> reasons;
+  };
+  std::map<std::string, PerFile> files;
+  for (const auto& row : r.raw) {
+    PerFile& f = files[row.file];
+    ++f.graphs;
+    f.outputs += row.outputs.total;
+    f.written += row.outputs.executed;
+    const bool all = row.outputs.total > 0 && row.outputs.executed == row.outputs.total;
+    f.rendered += all;
+    if (!all)
+      f.reasons.push_back(row.graph + ": " + (row.outputs.total == 0 ? "no output node; " : "") +
+                          row.category + ": " + row.reason);
+  }
+  for (const auto& d : r.dropped)
+    if (d.graph.empty()) files[d.file].reasons.push_back("unreadable: " + d.reason);
+  int n = 0, some = 0, total_graphs = 0, total_rendered = 0, total_written = 0;
+  for (const auto& [name, f] : files) {
+    ++n;
+    some += f.written > 0;
+    total_graphs += f.graphs;
+    total_rendered += f.rendered;
+    total_written += f.written;
+  }
+  s << n << " files: " << some << " write output maps (" << total_written << " output files); "
+    << total_rendered << " of " << total_graphs << " graphs render every output.\n\n";
+  s << "| file | graphs | render every output | outputs written | why not |\n"
+       "|---|---:|---:|---:|---|\n";
+  for (const auto& [name, f] : files) {
+    std::string why;
+    for (const auto& w : f.reasons) why += (why.empty() ? "" : "; ") + w;
+    s << "| " << cell(name, 100) << " | " << f.graphs << " | " << f.rendered << " | " << f.written
+      << " / " << f.outputs << " | " << cell(why, 400) << " |\n";
+  }
+  s << "\n";
+}
+
 void graph_table(std::ostringstream& s, const std::vector<CoverageRow>& rows) {
   s << "| file | graph | nodes | executes | first reason |\n|---|---|---:|:---:|---|\n";
   for (const auto& r : rows)
@@ -550,9 +600,9 @@ std::string coverage_markdown(const CoverageReport& r, const CoverageOptions& op
   s << ", " << r.graphs << " graphs. Every graph `multimat prep` keeps is executed (" << limits
     << ")";
   if (opts.raw_graphs) s << ", and so is every graph as read, unprepped";
-  s << ". A graph executes when every node runs without an error (an output node's missing "
-       "usage is not counted: prep drops or renames those outputs). Graphs as read have their "
-       "local sub-graphs inlined, as prep does.";
+  s << ". A graph executes when every node runs without an error. Graphs as read have their "
+       "local sub-graphs inlined, as `render` does (an instance that cannot be inlined stays, and "
+       "fails alone), and load their bitmaps as `render` does.";
   if (opts.package_paths.empty()) {
     s << " No package path is set: dependencies on compiled packages (.sbsar) do not resolve.";
   } else {
@@ -622,6 +672,10 @@ std::string coverage_markdown(const CoverageReport& r, const CoverageOptions& op
     s << "\n";
   }
 
+  if (opts.raw_graphs) {
+    s << "## Files, as `multimat render` writes them\n\n";
+    file_table(s, r);
+  }
   s << "## Graphs kept by prep\n\n";
   graph_table(s, r.prepped);
   if (opts.raw_graphs) {

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/engine.h"
+
 namespace mm {
 
 struct CoverageOptions {
@@ -25,6 +27,10 @@ struct CoverageOptions {
   std::vector<std::filesystem::path> package_paths;
   // Called with one line per graph evaluated ("3/33 file: graph"); may be empty.
   std::function<void(const std::string&)> progress;
+  // The bitmap loader of a graph read from a file, as `render` uses it (app/package_open.h);
+  // null: bitmaps are not loaded and graphs that use them do not execute.
+  std::function<ResourceLoader(const std::filesystem::path& file, const Package& package)>
+      resource_loader;
 };
 
 // Counts of one node kind: instances, and how many of them executed.
@@ -42,6 +48,8 @@ struct CoverageRow {
   std::string reason;    // the first reason, one line (empty when executed)
   int nodes = 0;
   KindCount pixel_processors, value_processors, fxmaps;
+  // Output nodes, and those that produced an image (what `render` writes).
+  KindCount outputs;
 };
 
 struct CoverageReport {

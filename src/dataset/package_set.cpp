@@ -8,14 +8,12 @@ namespace mm {
 namespace fs = std::filesystem;
 
 PackageSet::PackageSet(const std::vector<fs::path>& inputs, std::vector<fs::path> package_paths,
-                       const Catalog* catalog)
-    : search_(std::move(package_paths)) {
-  std::vector<fs::path> roots;
+                       const Catalog* catalog, ReadPolicy policy)
+    : search_(std::move(package_paths), std::move(policy)) {
   std::map<std::string, fs::path> files;
   for (const auto& in : inputs) {
     std::error_code ec;
     if (fs::is_directory(in, ec)) {
-      roots.push_back(fs::absolute(in).lexically_normal());
       for (auto it = fs::recursive_directory_iterator(in, ec); !ec && it != fs::end(it);
            it.increment(ec))
         if (it->is_regular_file(ec) && it->path().extension() == ".sbs")
@@ -23,7 +21,6 @@ PackageSet::PackageSet(const std::vector<fs::path>& inputs, std::vector<fs::path
                         it->path().lexically_normal());
       if (ec) throw UserError("", "", "cannot list folder '" + in.string() + "': " + ec.message());
     } else if (fs::is_regular_file(in, ec)) {
-      roots.push_back(fs::absolute(in).parent_path().lexically_normal());
       files.emplace(in.filename().generic_string(), in.lexically_normal());
     } else {
       throw UserError("", "", "input '" + in.string() + "' is neither a file nor a folder");
@@ -31,10 +28,19 @@ PackageSet::PackageSet(const std::vector<fs::path>& inputs, std::vector<fs::path
   }
   for (auto& [shown, path] : files) files_.push_back({path, shown});
   ro_.catalog = catalog;
-  ro_.search_paths = roots;
-  // Packages found through the package path are read under the same rules: the package path's
-  // folders may be reached from each other, nothing else outside a package's folder.
-  for (const auto& d : search_.dirs()) ro_.search_paths.push_back(d);
+}
+
+const PrepPackage* PackageSet::adopt(const fs::path& file, Package package) {
+  fs::path key = fs::absolute(file).lexically_normal();
+  errors_.erase(key);
+  auto pkg = std::make_unique<Package>(std::move(package));
+  auto pp = std::make_unique<PrepPackage>();
+  pp->package = pkg.get();
+  pp->dir = key.parent_path();
+  pp->key = key.string();
+  const PrepPackage* result = pp.get();
+  cache_[key] = std::make_pair(std::move(pkg), std::move(pp));
+  return result;
 }
 
 const PrepPackage* PackageSet::load(const fs::path& file, std::string& err) {
@@ -45,6 +51,7 @@ const PrepPackage* PackageSet::load(const fs::path& file, std::string& err) {
     return nullptr;
   }
   try {
+    search_.policy().check(key, "package");
     auto pkg = std::make_unique<Package>(read_sbs_file(key, ro_));
     auto pp = std::make_unique<PrepPackage>();
     pp->package = pkg.get();
@@ -62,7 +69,13 @@ const PrepPackage* PackageSet::load(const fs::path& file, std::string& err) {
 
 const PrepPackage* PackageSet::load_dependency(const PrepPackage& from, const std::string& path,
                                                std::string& err) {
-  fs::path full = search_.resolve(from.dir, path, err);
+  fs::path full;
+  try {
+    full = search_.resolve(from.dir, path, err);
+  } catch (const UserError& e) {  // refused by the read policy
+    err = e.diagnostic().message;
+    return nullptr;
+  }
   if (full.empty()) return nullptr;
   std::string inner;
   const PrepPackage* r = load(full, inner);
@@ -78,6 +91,16 @@ PrepLoader PackageSet::loader() {
 
 const std::vector<FunctionDef>& PackageSet::functions_with_dependencies(const PrepPackage& pkg) {
   if (auto it = functions_.find(&pkg); it != functions_.end()) return it->second;
+  return functions_[&pkg] = collect_functions(pkg, nullptr);
+}
+
+std::vector<FunctionDef> PackageSet::functions_with_dependencies(
+    const PrepPackage& pkg, const std::set<std::string>& uids) {
+  return collect_functions(pkg, &uids);
+}
+
+std::vector<FunctionDef> PackageSet::collect_functions(const PrepPackage& pkg,
+                                                       const std::set<std::string>* uids) {
   std::vector<FunctionDef> all;
   std::set<std::string> have;
   // Breadth-first over the dependencies (inlined sub-graphs call their own packages'
@@ -90,12 +113,13 @@ const std::vector<FunctionDef>& PackageSet::functions_with_dependencies(const Pr
       if (have.insert(f.identifier).second) all.push_back(f);
     for (const Dependency& d : p->package->dependencies) {
       if (d.path == "?himself" || d.path.find("://") != std::string::npos) continue;
+      if (k == 0 && uids && !uids->count(d.uid)) continue;
       std::string err;
       const PrepPackage* dep = load_dependency(*p, d.path, err);
       if (dep && seen.insert(dep).second) queue.push_back(dep);
     }
   }
-  return functions_[&pkg] = std::move(all);
+  return all;
 }
 
 }  // namespace mm

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,8 @@ class PackageSet {
   // Throws UserError for an input that is neither a file nor a folder. Input folders are
   // search paths of the reader (dependencies between them are allowed).
   PackageSet(const std::vector<std::filesystem::path>& inputs,
-             std::vector<std::filesystem::path> package_paths, const Catalog* catalog = nullptr);
+             std::vector<std::filesystem::path> package_paths, const Catalog* catalog = nullptr,
+             ReadPolicy policy = {});
 
   const std::vector<CorpusFile>& files() const { return files_; }
   const SbsReadOptions& read_options() const { return ro_; }
@@ -33,6 +35,8 @@ class PackageSet {
 
   // The package of `file` (read on first use); null with `error` set when it cannot be read.
   const PrepPackage* load(const std::filesystem::path& file, std::string& error);
+  // Takes `package`, already read from `file`, as that file's package (it is not read again).
+  const PrepPackage* adopt(const std::filesystem::path& file, Package package);
   // Resolves and loads dependency `path` of `from` (see PackageSearchPath::resolve).
   const PrepPackage* load_dependency(const PrepPackage& from, const std::string& path,
                                      std::string& error);
@@ -41,6 +45,10 @@ class PackageSet {
   // The package's own functions, then those of its local dependencies that resolve (first
   // definition of an identifier wins), for `instance` calls to other packages' functions.
   const std::vector<FunctionDef>& functions_with_dependencies(const PrepPackage& pkg);
+  // The same, following from `pkg` only the dependencies whose uid is in `uids` (those a graph
+  // uses), then all dependencies of the packages reached.
+  std::vector<FunctionDef> functions_with_dependencies(const PrepPackage& pkg,
+                                                       const std::set<std::string>& uids);
 
  private:
   std::vector<CorpusFile> files_;
@@ -50,6 +58,8 @@ class PackageSet {
       cache_;
   std::map<std::filesystem::path, std::string> errors_;
   std::map<const PrepPackage*, std::vector<FunctionDef>> functions_;
+  std::vector<FunctionDef> collect_functions(const PrepPackage& pkg,
+                                             const std::set<std::string>* uids);
 };
 
 }  // namespace mm

@@ -322,14 +322,43 @@ class Prep {
         root_(root) {}
 
   bool needs_functions = false;
+  std::vector<PrepLeftInstance> left;
 
   // Inlines every local instance of `g` (a graph of `ctx`), recursively.
   void inline_all(const PrepPackage& ctx, Graph& g, int depth, std::vector<std::string>& stack) {
     for (size_t i = 0; i < g.nodes.size();) {
-      if (!is_local_instance(g.nodes[i])) {
+      if (!is_local_instance(g.nodes[i]) ||
+          (g.nodes[i].custom_def && !g.nodes[i].custom_def->unavailable.empty())) {
         ++i;
         continue;
       }
+      if (depth == 0 && opts_.keep_uninlinable) {
+        // One instance that cannot be inlined must not take the rest of the graph with it:
+        // splice edits references across the graph, so a failure restores the graph as it was.
+        Graph before = g;
+        try {
+          i = inline_one(ctx, g, i, depth, stack);
+        } catch (const Reject& e) {
+          g = std::move(before);
+          Node& n = g.nodes[i];
+          auto def = std::make_shared<NodeDef>(*n.custom_def);
+          const std::string self = "node " + n.id + ": ";
+          def->unavailable = e.reason.rfind(self, 0) == 0 ? e.reason.substr(self.size()) : e.reason;
+          n.custom_def = std::move(def);
+          left.push_back({n.id, e.category, e.reason});
+          stack.resize(1);
+          ++i;
+        }
+        continue;
+      }
+      i = inline_one(ctx, g, i, depth, stack);
+    }
+  }
+
+  // Inlines instance g.nodes[i]; returns the index after the nodes that replace it.
+  size_t inline_one(const PrepPackage& ctx, Graph& g, size_t i, int depth,
+                    std::vector<std::string>& stack) {
+    {
       Node inst = g.nodes[i];
       const NodeDef& d = *inst.custom_def;
       const PrepPackage* sub_ctx = &ctx;
@@ -381,6 +410,7 @@ class Prep {
         reject("too many nodes", "more than " + std::to_string(8 * opts_.max_nodes) +
                                      " nodes while inlining sub-graphs");
     }
+    return i;
   }
 
  private:
@@ -576,6 +606,7 @@ class Prep {
     }
 
     // Sources of the sub-graph's outputs, for the parent's references to the instance.
+    std::map<std::string, std::string> open_outputs;  // output name -> its black stand-in
     auto output_source = [&](const std::string& name) -> Connection {
       const Node* o = nullptr;
       if (auto it = outputs.find(name); it != outputs.end()) o = it->second;
@@ -588,8 +619,26 @@ class Prep {
       if (!o)
         reject("cannot bind", where + ": output '" + name + "' is not an output of the sub-graph");
       auto it = o->inputs.find("inputNodeOutput");
-      if (it == o->inputs.end())
-        reject("cannot bind", where + ": sub-graph output '" + name + "' is not connected");
+      if (it == o->inputs.end()) {
+        // An open output renders black, as in Designer: a uniform black node stands for it.
+        if (auto have = open_outputs.find(name); have != open_outputs.end())
+          return {have->second, ""};
+        std::string id = inst.id + "__open_" + prep_sanitize(name.empty() ? "output" : name);
+        for (int k = 2; used.count(id); ++k)
+          id = inst.id + "__open_" + prep_sanitize(name) + "_" + std::to_string(k);
+        used.insert(id);
+        bool color = true;
+        if (const PortDef* od = inst.custom_def->find_output(name.empty() ? o->id : name))
+          color = od->type != PortType::Gray;
+        Node u;
+        u.id = id;
+        u.type = "uniform";
+        u.params["colorswitch"].value = color;
+        u.params["outputcolor"].value = Float4{0, 0, 0, 1};
+        out.push_back(std::move(u));
+        open_outputs[name] = id;
+        return {id, ""};
+      }
       return map_conn(it->second);
     };
     for (Node& n : g.nodes)
@@ -731,6 +780,7 @@ PrepGraphResult inline_sub_graphs(const PrepPackage& pkg, const Graph& g, const 
     prep.inline_all(pkg, w, 0, stack);
     r.nodes_after = int(w.nodes.size());
     r.graph = std::move(w);
+    r.left = std::move(prep.left);
     r.kept = true;
   } catch (const Reject& e) {
     r.category = e.category;

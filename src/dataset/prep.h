@@ -33,6 +33,17 @@ struct PrepGraphOptions {
   // Sub-graphs of other packages may call their package's functions: the caller evaluates with
   // those functions too (coverage does; a prepped file carries only its own package's).
   bool foreign_functions = false;
+  // inline_sub_graphs only: an instance of the graph itself that cannot be inlined stays as it
+  // is, with its reason in PrepGraphResult::left and on its definition (NodeDef::unavailable),
+  // instead of rejecting the whole graph (render executes what does not depend on it).
+  bool keep_uninlinable = false;
+};
+
+// An instance inline_sub_graphs left in the graph (PrepGraphOptions::keep_uninlinable).
+struct PrepLeftInstance {
+  std::string node;
+  std::string category;
+  std::string reason;
 };
 
 struct PrepGraphResult {
@@ -41,9 +52,10 @@ struct PrepGraphResult {
   std::string reason;    // why it was dropped, with details (empty when kept)
   int nodes_before = 0;
   int nodes_after = 0;
-  std::vector<std::string> outputs;  // canonical usages kept, in node order
-  Graph graph;                       // the prepared graph when kept
-  bool needs_functions = false;      // uses the package's <function> graphs
+  std::vector<std::string> outputs;    // canonical usages kept, in node order
+  Graph graph;                         // the prepared graph when kept
+  bool needs_functions = false;        // uses the package's <function> graphs
+  std::vector<PrepLeftInstance> left;  // instances not inlined (keep_uninlinable)
 };
 
 // Prepares graph `g` of `pkg`. `loader` may be null when only `?himself` instances occur.

@@ -647,9 +647,11 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     if (!fn) {
       res.diagnostics.push_back(node_diag(
           g, node, "type",
-          node.custom_def
+          !node.custom_def ? "node type '" + node.type + "' has no implementation"
+          : node.custom_def->unavailable.empty()
               ? "node type '" + node.type + "' is not in the catalog and cannot be executed"
-              : "node type '" + node.type + "' has no implementation"));
+              : "node type '" + node.type +
+                    "' cannot be executed: " + node.custom_def->unavailable));
       ++res.failed;
       continue;
     }

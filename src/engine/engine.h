@@ -19,12 +19,15 @@
 #include "core/image.h"
 #include "core/thread_pool.h"
 #include "graph/graph.h"
+#include "io/safe_path.h"
 
 namespace mm {
 
 inline constexpr int kMaxSizeLog2 = 13;  // 8192 pixels a side
 
-// Loads an image resource (bitmap node) by the path stored in the graph. Throws UserError.
+// Loads an image resource (bitmap node) by the path stored in the graph. Returns null when the
+// resource cannot be found (the node warns and draws the missing-resource image); throws
+// UserError when it is found but refused or unreadable.
 using ResourceLoader = std::function<ImagePtr(const std::string& path)>;
 
 struct EvalOptions {
@@ -33,9 +36,10 @@ struct EvalOptions {
   std::map<std::string, ImagePtr> inputs;  // graph image inputs by identifier
   std::map<std::string, Value> params;     // exposed parameter values by identifier
   ResourceLoader load_resource;
-  // Folder that relative file paths of Text fonts and SVG documents resolve in (never
-  // outside it); empty: such paths are refused.
+  // Folder that relative file paths of Text fonts and SVG documents resolve in (`../`
+  // allowed, confined by read_policy); empty: such paths are refused.
   std::string resource_dir;
+  ReadPolicy read_policy;  // where resource_dir paths may lead (unconfined by default)
   // Estimated bytes of images the evaluation may hold: every node output when intermediates
   // are kept, else the peak of the live outputs over the execution order.
   uint64_t memory_budget = 8ull << 30;

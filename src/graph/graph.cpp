@@ -184,4 +184,72 @@ std::string output_file_stem(const Node& out) {
   return out.id;
 }
 
+namespace {
+// Lower-case words of a name: split at non-alphanumerics and at lower-to-upper case changes.
+std::vector<std::string> name_words(std::string_view name) {
+  std::vector<std::string> words;
+  std::string cur;
+  auto flush = [&] {
+    if (!cur.empty()) words.push_back(cur);
+    cur.clear();
+  };
+  for (size_t i = 0; i < name.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    if (!std::isalnum(c)) {
+      flush();
+      continue;
+    }
+    if (std::isupper(c) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]))) flush();
+    cur += static_cast<char>(std::tolower(c));
+  }
+  flush();
+  return words;
+}
+}  // namespace
+
+UsageGuess guess_usage(std::string_view name) {
+  struct Row {
+    const char* word;
+    const char* usage;
+    bool inverted;
+  };
+  // Whole names first ("basecolor" as one word), then single words, then word pairs.
+  static const Row table[] = {
+      {"basecolor", "baseColor", false},
+      {"diffuse", "baseColor", false},
+      {"albedo", "baseColor", false},
+      {"color", "baseColor", false},
+      {"colour", "baseColor", false},
+      {"normal", "normal", false},
+      {"normals", "normal", false},
+      {"roughness", "roughness", false},
+      {"rough", "roughness", false},
+      {"glossiness", "roughness", true},
+      {"gloss", "roughness", true},
+      {"metallic", "metallic", false},
+      {"metalness", "metallic", false},
+      {"metal", "metallic", false},
+      {"height", "height", false},
+      {"displacement", "height", false},
+      {"ambientocclusion", "ambientOcclusion", false},
+      {"ao", "ambientOcclusion", false},
+      {"occlusion", "ambientOcclusion", false},
+      {"opacity", "opacity", false},
+      {"alpha", "opacity", false},
+      {"emissive", "emissive", false},
+      {"emission", "emissive", false},
+  };
+  const std::vector<std::string> words = name_words(name);
+  std::vector<std::string> candidates;
+  std::string joined;
+  for (const auto& w : words) joined += w;
+  candidates.push_back(joined);
+  for (size_t i = 0; i + 1 < words.size(); ++i) candidates.push_back(words[i] + words[i + 1]);
+  candidates.insert(candidates.end(), words.begin(), words.end());
+  for (const auto& c : candidates)
+    for (const Row& r : table)
+      if (c == r.word) return {r.usage, r.inverted};
+  return {};
+}
+
 }  // namespace mm

@@ -143,4 +143,14 @@ std::string canonical_usage(std::string_view usage);
 // File stem for an output: basecolor, normal, roughness, metallic, height, else the identifier.
 std::string output_file_stem(const Node& output_node);
 
+// The usage an output without one most likely has, from its identifier or label: the table of
+// docs/render.md (basecolor/diffuse/albedo/color, normal, roughness, glossiness (inverted),
+// metallic/metalness, height/displacement, ambientocclusion/ao, opacity, emissive), matched on
+// the name's words ("Base_Color_1", "roughnessMap", "AO"). `usage` is empty when none matches.
+struct UsageGuess {
+  std::string usage;
+  bool inverted = false;  // glossiness: roughness = 1 - value
+};
+UsageGuess guess_usage(std::string_view name);
+
 }  // namespace mm

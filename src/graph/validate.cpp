@@ -30,6 +30,9 @@ struct Checker {
   void err(const std::string& node, const std::string& field, std::string msg) {
     add(Severity::Error, node, field, std::move(msg));
   }
+  void warn(const std::string& node, const std::string& field, std::string msg) {
+    add(Severity::Warning, node, field, std::move(msg));
+  }
 
   // Type of the output a connection points at; nullopt when unknown.
   std::optional<PortType> source_type(const Connection& c, const std::map<std::string, int>& idx) {
@@ -142,10 +145,11 @@ struct Checker {
                 std::string(port_type_name(port->type)) + " but " + quote(c.node) + " gives " +
                 std::string(port_type_name(*t)));
     }
+    // Designer renders an open required input as black, with a warning; so does the engine.
     for (const auto& port : def->inputs)
       if (port.required && !n.inputs.count(port.name))
-        err(n.id, "inputs." + port.name,
-            "required input " + quote(port.name) + " is not connected");
+        warn(n.id, "inputs." + port.name,
+             "input " + quote(port.name) + " is not connected; it renders as black");
   }
 
   void check_params(const Node& n, const NodeDef& def) {
@@ -178,9 +182,11 @@ struct Checker {
     };
     std::string ident = str("identifier");
     if (ident.empty()) err(n.id, "params.identifier", "output node has no identifier");
+    // Most outputs of real files carry no usage; they are written by identifier.
     if (str("usage").empty())
-      err(n.id, "params.usage",
-          "output node has no usage (baseColor, normal, roughness, metallic, height, ...)");
+      warn(n.id, "params.usage",
+           "output node has no usage (baseColor, normal, roughness, metallic, height, ...); it "
+           "is written by its identifier");
     if (!ident.empty()) {
       auto [it, fresh] = identifiers.emplace(ident, n.id);
       if (!fresh)

@@ -70,7 +70,15 @@ void input_value(NodeContext& c) {
 
 void output_node(NodeContext& c) {
   const Image* in = c.inputs[0];
-  if (!in) c.fail("inputs.inputNodeOutput", "output node has no input connected");
+  if (!in) {
+    // As Designer: an open output renders black (validation warned about it).
+    Image& out = c.new_output(0);
+    float* p = out.data();
+    std::fill(p, p + out.size(), 0.f);
+    if (out.channels() == 4)
+      for (size_t i = 0, n = out.pixel_count(); i < n; ++i) p[4 * i + 3] = 1.f;
+    return;
+  }
   c.set_output(0, c.input_ref(0));  // no copy
 }
 

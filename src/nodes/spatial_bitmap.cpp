@@ -75,6 +75,32 @@ Image stretch(const Image& src, int w, int h, bool nearest, ThreadPool& pool) {
   return out;
 }
 
+}  // namespace
+
+Image missing_resource_image(int width, int height, int channels) {
+  // Magenta and black squares, 8 per side whatever the size: unmistakable in any map, and the
+  // convention of real-time engines for a missing texture. What Designer itself draws for a
+  // missing bitmap is not documented [uncertain].
+  Image out(width, height, channels);
+  for (int y = 0; y < height; ++y) {
+    float* o = out.row(y);
+    for (int x = 0; x < width; ++x) {
+      const bool on = ((x * 8 / std::max(width, 1)) + (y * 8 / std::max(height, 1))) % 2 == 0;
+      if (channels == 1) {
+        o[x] = on ? 1.f : 0.f;
+      } else {
+        o[4 * x] = on ? 1.f : 0.f;
+        o[4 * x + 1] = 0.f;
+        o[4 * x + 2] = on ? 1.f : 0.f;
+        o[4 * x + 3] = 1.f;
+      }
+    }
+  }
+  return out;
+}
+
+namespace {
+
 void bitmap(NodeContext& c) {
   const std::string& path = c.s("bitmapresourcepath");
   const std::string field = "params.bitmapresourcepath";
@@ -97,9 +123,15 @@ void bitmap(NodeContext& c) {
     d.message = "cannot load bitmap '" + path + "': " + d.message;
     throw UserError(d);
   }
-  if (!img || img->empty())
-    c.fail(field, "cannot load bitmap '" + path + "': no image was returned");
   const int ch = c.output_channels[0];
+  if (!img) {
+    c.warn(field, "bitmap '" + path +
+                      "' not found (beside the package, nor by its file name under the package "
+                      "folder or the package path); drawn as the missing-resource image");
+    c.set_output(0, std::make_shared<Image>(missing_resource_image(c.width, c.height, ch)));
+    return;
+  }
+  if (img->empty()) c.fail(field, "cannot load bitmap '" + path + "': the image is empty");
   Image res = (img->width() == c.width && img->height() == c.height)
                   ? *img
                   : stretch(*img, c.width, c.height, method == 1, c.pool);

@@ -254,3 +254,9 @@ inline Edge edge_y(int tiling, Edge other) {
 }
 
 }  // namespace mm::spatial
+
+namespace mm {
+// What the Bitmap node draws for a resource that cannot be found: 8 x 8 magenta and black
+// squares (white and black in gray).
+Image missing_resource_image(int width, int height, int channels);
+}  // namespace mm

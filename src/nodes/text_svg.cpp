@@ -61,7 +61,7 @@ std::string resolve_file(NodeContext& c, const std::string& field, const std::st
     c.fail(field, "cannot read " + what + " '" + path +
                       "': no resource folder is set (the graph was evaluated without its file)");
   try {
-    return resolve_inside(c.options.resource_dir, path).string();
+    return resolve_package_path(c.options.resource_dir, path, c.options.read_policy, what).string();
   } catch (const UserError& e) {
     c.fail(field, "cannot read " + what + " '" + path + "': " + e.diagnostic().message);
   }
@@ -75,7 +75,8 @@ cairo_font_face_t* text_font(NodeContext& c) {
     if (!c.options.resource_dir.empty()) {
       std::error_code ec;
       try {
-        const fs::path p = resolve_inside(c.options.resource_dir, spec);
+        const fs::path p =
+            resolve_package_path(c.options.resource_dir, spec, c.options.read_policy, "font");
         if (fs::is_regular_file(p, ec)) file = p.string();
       } catch (const UserError&) {
       }

@@ -477,25 +477,59 @@ Image render_material(const MaterialMaps& maps, const RenderOptions& options) {
                                        : render_sphere(maps, options, pool);
 }
 
-MaterialMaps maps_from_outputs(const Graph& g, const EvalResult& result) {
+MaterialMaps maps_from_outputs(const Graph& g, const EvalResult& result,
+                               std::vector<std::string>* guessed) {
   MaterialMaps m;
-  for (size_t i = 0; i < g.nodes.size() && i < result.nodes.size(); ++i) {
-    const Node& n = g.nodes[i];
-    if (n.type != "output") continue;
-    auto it = n.params.find("usage");
-    if (it == n.params.end()) continue;
-    const auto* usage = std::get_if<std::string>(&it->second.value);
-    if (!usage) continue;
+  auto slot_of = [&](const std::string& u) -> ImagePtr* {
+    return u == "baseColor"   ? &m.base_color
+           : u == "normal"    ? &m.normal
+           : u == "roughness" ? &m.roughness
+           : u == "metallic"  ? &m.metallic
+           : u == "height"    ? &m.height
+                              : nullptr;
+  };
+  auto str = [](const Node& n, const char* key) -> std::string {
+    auto it = n.params.find(key);
+    if (it == n.params.end()) return {};
+    const auto* s = std::get_if<std::string>(&it->second.value);
+    return s ? *s : std::string();
+  };
+  auto image_of = [&](size_t i) -> ImagePtr {
     const NodeResult& nr = result.nodes[i];
-    if (nr.outputs.empty() || !nr.outputs[0]) continue;
-    const std::string u = canonical_usage(*usage);
-    ImagePtr* slot = u == "baseColor"   ? &m.base_color
-                     : u == "normal"    ? &m.normal
-                     : u == "roughness" ? &m.roughness
-                     : u == "metallic"  ? &m.metallic
-                     : u == "height"    ? &m.height
-                                        : nullptr;
-    if (slot && !*slot) *slot = nr.outputs[0];
+    return nr.outputs.empty() ? nullptr : nr.outputs[0];
+  };
+  const size_t n = std::min(g.nodes.size(), result.nodes.size());
+  for (size_t i = 0; i < n; ++i) {
+    const Node& node = g.nodes[i];
+    if (node.type != "output" || str(node, "usage").empty() || !image_of(i)) continue;
+    ImagePtr* slot = slot_of(canonical_usage(str(node, "usage")));
+    if (slot && !*slot) *slot = image_of(i);
+  }
+  // Usages missing from the file: Designer's outputs are often named, not tagged.
+  for (size_t i = 0; i < n; ++i) {
+    const Node& node = g.nodes[i];
+    if (node.type != "output" || !str(node, "usage").empty() || !image_of(i)) continue;
+    std::string from = str(node, "identifier");
+    UsageGuess guess = guess_usage(from);
+    if (guess.usage.empty()) {
+      from = str(node, "label");
+      guess = guess_usage(from);
+    }
+    ImagePtr* slot = guess.usage.empty() ? nullptr : slot_of(guess.usage);
+    if (!slot || *slot) continue;
+    ImagePtr img = image_of(i);
+    if (guess.inverted) {
+      auto inv = std::make_shared<Image>(*img);
+      float* p = inv->data();
+      const int c = inv->channels();
+      for (size_t k = 0, count = inv->pixel_count(); k < count; ++k)
+        for (int j = 0; j < std::min(c, 3); ++j) p[k * c + j] = 1.f - p[k * c + j];
+      img = std::move(inv);
+    }
+    *slot = std::move(img);
+    if (guessed)
+      guessed->push_back(guess.usage + " from output '" + from + "'" +
+                         (guess.inverted ? " (glossiness, inverted)" : ""));
   }
   return m;
 }

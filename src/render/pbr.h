@@ -68,8 +68,12 @@ struct RenderOptions {
 Image render_material(const MaterialMaps& maps, const RenderOptions& options);
 
 // Picks the maps of a graph's evaluated outputs by usage (canonical_usage: baseColor, normal,
-// roughness, metallic, height); the first output of each usage wins.
-MaterialMaps maps_from_outputs(const Graph& g, const EvalResult& result);
+// roughness, metallic, height); the first output of each usage wins. A map no usage provides is
+// taken from an output without usage whose identifier, else label, names it (guess_usage; a
+// glossiness output is inverted into roughness); each such choice is described in `guessed`
+// ("roughness from output 'Gloss' (glossiness, inverted)").
+MaterialMaps maps_from_outputs(const Graph& g, const EvalResult& result,
+                               std::vector<std::string>* guessed = nullptr);
 
 // sRGB transfer functions (IEC 61966-2-1), per channel.
 float srgb_to_linear(float v);

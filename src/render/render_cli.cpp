@@ -64,7 +64,8 @@ void check_render_settings(const RenderCliSettings& s) {
 std::vector<fs::path> render_outputs(const Graph& g, const EvalResult& result,
                                      const RenderCliSettings& s, const fs::path& out_dir,
                                      ThreadPool* pool,
-                                     const std::function<void(const std::string&)>& progress) {
+                                     const std::function<void(const std::string&)>& progress,
+                                     std::vector<std::string>* guessed) {
   auto note = [&](const std::string& m) {
     if (progress) progress(m);
   };
@@ -81,7 +82,7 @@ std::vector<fs::path> render_outputs(const Graph& g, const EvalResult& result,
     if (!s.env.empty()) {
       ro.environment = std::make_shared<const Image>(read_image(s.env));
     }
-    const MaterialMaps maps = maps_from_outputs(g, result);
+    const MaterialMaps maps = maps_from_outputs(g, result, guessed);
     if (!maps.base_color && !maps.normal && !maps.roughness && !maps.metallic && !maps.height) {
       note("no baseColor, normal, roughness, metallic or height output: render.png skipped");
     } else {

@@ -30,10 +30,12 @@ void check_render_settings(const RenderCliSettings& settings);
 // "none" or the graph has none of the five PBR outputs (then reports that through `progress`),
 // and writes one 140x140 PNG per node with an image to previews_dir/<node id>.png. Everything
 // is computed before anything is written; each file is written atomically. Returns the written
-// paths. Throws UserError for a bad setting or an unreadable environment map.
+// paths. Throws UserError for a bad setting or an unreadable environment map. Maps taken from
+// outputs without usage, by their names, are described in `guessed` (maps_from_outputs).
 std::vector<std::filesystem::path> render_outputs(
     const Graph& g, const EvalResult& result, const RenderCliSettings& settings,
     const std::filesystem::path& out_dir, ThreadPool* pool = nullptr,
-    const std::function<void(const std::string&)>& progress = {});
+    const std::function<void(const std::string&)>& progress = {},
+    std::vector<std::string>* guessed = nullptr);
 
 }  // namespace mm

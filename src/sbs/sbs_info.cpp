@@ -96,27 +96,15 @@ SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& 
   info.file = display_name.empty() ? file.string() : display_name;
   Package pkg;
   try {
-    SbsReadOptions strict;
-    if (search) strict.search_paths = search->dirs();
-    pkg = read_sbs_file(file, strict);
+    pkg = read_sbs_file(file);
     info.read_ok = true;
   } catch (const UserError& e) {
-    info.strict_error = e.diagnostic().to_string();
+    info.error = e.diagnostic().to_string();
     if (!display_name.empty()) {
-      auto pos = info.strict_error.find(file.string());
-      if (pos != std::string::npos)
-        info.strict_error.replace(pos, file.string().size(), display_name);
+      auto pos = info.error.find(file.string());
+      if (pos != std::string::npos) info.error.replace(pos, file.string().size(), display_name);
     }
-  }
-  if (!info.read_ok) {
-    SbsReadOptions relaxed;
-    relaxed.allow_outside_paths = true;
-    try {
-      pkg = read_sbs_file(file, relaxed);
-      info.read_relaxed = true;
-    } catch (const UserError&) {
-      return info;
-    }
+    return info;
   }
   info.format_version = pkg.format_version;
   try {
@@ -128,11 +116,16 @@ SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& 
   }
   for (const auto& d : pkg.dependencies) {
     info.dependencies.push_back(d.path);
-    if (!search || search->empty() || d.path == "?himself" ||
-        d.path.find("://") != std::string::npos)
-      continue;
+    if (d.path == "?himself" || d.path.find("://") != std::string::npos) continue;
+    // Where it resolves (a look at the file system; the dependency is not read).
+    const PackageSearchPath none;
     std::string err;
-    std::filesystem::path r = search->resolve(file.parent_path(), d.path, err);
+    std::filesystem::path r;
+    try {
+      r = (search ? *search : none).resolve(file.parent_path(), d.path, err);
+    } catch (const UserError& e) {
+      err = e.diagnostic().message;
+    }
     info.resolved.emplace_back(d.path, r.empty() ? "not found: " + err : r.string());
   }
   info.functions = static_cast<int>(pkg.functions.size());
@@ -140,9 +133,7 @@ SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& 
   std::string rt_error;
   Package back;
   try {
-    SbsReadOptions relaxed;
-    relaxed.allow_outside_paths = true;
-    back = read_sbs(write_sbs(pkg), info.file + " (rewritten)", relaxed);
+    back = read_sbs(write_sbs(pkg), info.file + " (rewritten)");
   } catch (const UserError& e) {
     rt_error = e.diagnostic().to_string();
   }
@@ -182,9 +173,10 @@ std::string format_sbs_info(const SbsFileInfo& info) {
   std::ostringstream os;
   os << info.file << ": format " << (info.format_version.empty() ? "?" : info.format_version)
      << "\n";
-  if (!info.read_ok) os << "  strict read failed: " << info.strict_error << "\n";
-  if (!info.read_ok && !info.read_relaxed) return os.str();
-  if (!info.read_ok) os << "  (read with paths allowed to leave the package folder)\n";
+  if (!info.read_ok) {
+    os << "  not readable: " << info.error << "\n";
+    return os.str();
+  }
   os << "  dependencies (" << info.dependencies.size() << "):";
   for (const auto& d : info.dependencies) os << " " << d;
   for (const auto& [d, r] : info.resolved) os << "\n    " << d << " -> " << r;
@@ -220,7 +212,7 @@ std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
     if (e.is_regular_file() && e.path().extension() == ".sbs") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   std::ostringstream os, rows;
-  int n_strict = 0, n_relaxed = 0, n_graphs = 0, n_rt = 0, n_nodes = 0, n_compact = 0;
+  int n_read = 0, n_graphs = 0, n_rt = 0, n_nodes = 0, n_compact = 0;
   // Per-graph means: sizes, and the reduction 1 - CompactSBS / .sbs of the graph's package.
   double sum_sbs_bytes = 0, sum_sbs_tokens = 0, sum_c_bytes = 0, sum_c_tokens = 0;
   double sum_red_bytes = 0, sum_red_tokens = 0;
@@ -229,12 +221,8 @@ std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
   for (const auto& f : files) {
     std::string rel = fs::relative(f, dir).generic_string();
     SbsFileInfo info = sbs_file_info(f, rel);
-    n_strict += info.read_ok;
-    n_relaxed += info.read_ok || info.read_relaxed;
-    std::string read = info.read_ok        ? "ok"
-                       : info.read_relaxed ? "refused by default: " + one_line(info.strict_error) +
-                                                 " (read with outside paths allowed)"
-                                           : "FAILED: " + one_line(info.strict_error);
+    n_read += info.read_ok;
+    std::string read = info.read_ok ? "ok" : "FAILED: " + one_line(info.error);
     rows << "| `" << rel << "` | " << info.format_version << " | " << read << " | | | | | | |\n";
     for (const auto& g : info.graphs) {
       ++n_graphs;
@@ -266,12 +254,10 @@ std::string sbs_corpus_markdown(const std::filesystem::path& dir) {
     }
   }
   os << "# .sbs corpus coverage\n\n"
-     << "Generated by `multimat info "
-     << "<corpus dir>` over the " << files.size()
-     << " packages of `shared/corpus/sbs`; do not edit by hand.\n\n"
-     << "- files read with the default options: " << n_strict << " / " << files.size() << "\n"
-     << "- files read when dependency/resource paths may leave the package folder: " << n_relaxed
-     << " / " << files.size() << "\n"
+     << "Generated by `multimat info " << dir.generic_string() << "` over its " << files.size()
+     << " packages; do not edit by hand.\n\n"
+     << "- files read: " << n_read << " / " << files.size()
+     << " (dependencies and bitmaps are references: reading a package never opens them)\n"
      << "- graphs: " << n_graphs << ", nodes: " << n_nodes << "\n"
      << "- graphs identical after IR -> .sbs -> IR: " << n_rt << " / " << n_graphs << "\n"
      << "- graphs identical after IR -> CompactSBS -> IR (node order aside): " << n_compact << " / "

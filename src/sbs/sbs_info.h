@@ -33,12 +33,11 @@ struct SbsGraphInfo {
 struct SbsFileInfo {
   std::string file;  // as given (or relative to the corpus folder)
   std::string format_version;
-  bool read_ok = false;       // read with the default (strict) options
-  std::string strict_error;   // the precise reason when !read_ok
-  bool read_relaxed = false;  // read when paths may leave the package folder
+  bool read_ok = false;
+  std::string error;  // the precise reason when !read_ok
   std::vector<std::string> dependencies;
-  // With a package search path: per local dependency (not sbs://, not ?himself), the file it
-  // resolves to, or why it does not ("not found: ...").
+  // Per local dependency (not sbs://, not ?himself), the file it resolves to (beside the
+  // package, then through `search`), or why it does not ("not found: ..."). Nothing is read.
   std::vector<std::pair<std::string, std::string>> resolved;
   int functions = 0, resources = 0;
   size_t sbs_bytes = 0, sbs_tokens = 0;  // of the package's XML as read
@@ -49,9 +48,8 @@ struct SbsFileInfo {
 // token, each other non-space character is one token, whitespace separates.
 size_t simple_token_count(std::string_view text);
 
-// Reads one file (strictly, then with paths allowed to leave the folder if that was the only
-// problem) and round-trips every graph. Never throws for bad input. With `search` (non-empty),
-// dependency paths may lead into its folders, and each local dependency is resolved through it.
+// Reads one file and round-trips every graph. Never throws for bad input. Dependencies are
+// located (beside the package, then through `search`) but not read.
 SbsFileInfo sbs_file_info(const std::filesystem::path& file, const std::string& display_name = {},
                           const PackageSearchPath* search = nullptr);
 

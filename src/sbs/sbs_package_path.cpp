@@ -6,7 +6,8 @@
 namespace mm {
 namespace fs = std::filesystem;
 
-PackageSearchPath::PackageSearchPath(std::vector<fs::path> dirs) {
+PackageSearchPath::PackageSearchPath(std::vector<fs::path> dirs, ReadPolicy policy)
+    : policy_(std::move(policy)) {
   for (auto& d : dirs) {
     fs::path a = fs::absolute(d).lexically_normal();
     if (std::find(dirs_.begin(), dirs_.end(), a) == dirs_.end()) dirs_.push_back(a);
@@ -49,23 +50,48 @@ fs::path PackageSearchPath::resolve(const fs::path& from_dir, const std::string&
                                     std::string& error) const {
   std::string p = dep.rfind("file://", 0) == 0 ? dep.substr(7) : dep;
   std::replace(p.begin(), p.end(), '\\', '/');
-  fs::path full = (from_dir / p).lexically_normal();
-  std::error_code ec;
+  // Another machine's drive (C:/...) never exists here: only its file name can be looked for.
+  const bool foreign = is_foreign_path(dep);
+  fs::path written = foreign ? fs::path(p).filename() : fs::path(p);
+  fs::path full = (written.is_absolute() ? written : from_dir / written).lexically_normal();
   const bool sbsar = full.extension() == ".sbsar";
-  if (!sbsar && fs::is_regular_file(full, ec)) return full;
+  const std::string source_name = full.stem().string() + ".sbs";
+  std::error_code ec;
+  auto usable = [&](const fs::path& f) {
+    if (!fs::is_regular_file(f, ec)) return false;
+    policy_.check(f, "dependency");
+    return true;
+  };
+  if (!foreign && !sbsar && usable(full)) return full;
   if (sbsar || full.extension() == ".sbs") {
-    if (dirs_.empty()) {
-      error = sbsar ? "dependency '" + dep +
-                          "' is a compiled .sbsar (no graph to read; a package path may lead to "
-                          "its source .sbs)"
-                    : "dependency '" + dep + "' cannot be found";
-      return {};
+    if (!foreign) {
+      // A compiled archive is built from a source kept beside it, or in a sibling folder of
+      // its own (`dist/X.sbsar` from `src/X.sbs`: the usual layout of a package repository);
+      // a missing `dist/X.sbs` is found the same way.
+      const fs::path dir = full.parent_path();
+      if (usable(dir / source_name)) return dir / source_name;
+      std::vector<fs::path> siblings;
+      for (auto it = fs::directory_iterator(dir.parent_path(), ec); !ec && it != fs::end(it);
+           it.increment(ec))
+        if (it->is_directory(ec) && it->path() != dir) siblings.push_back(it->path());
+      std::sort(siblings.begin(), siblings.end());
+      for (const auto& sib : siblings)
+        if (usable(sib / source_name)) return sib / source_name;
+      ec.clear();
     }
+    // Moved, or saved on another machine: the same file name beside the package.
+    if (usable(from_dir / source_name)) return from_dir / source_name;
     std::string inner;
-    fs::path found = find(full.stem().string() + ".sbs", inner);
-    if (!found.empty()) return found;
-    error = sbsar ? "needs compiled package " + full.filename().string() + "; " + inner
-                  : "dependency '" + dep + "' cannot be found; " + inner;
+    if (!dirs_.empty()) {
+      fs::path found = find(source_name, inner);
+      if (!found.empty() && usable(found)) return found;
+    }
+    const std::string where =
+        dirs_.empty() ? "; a --package-path folder may hold it" : "; " + inner;
+    error = sbsar
+                ? "compiled dependency, no source found: " + dep + " (no " + source_name +
+                      " beside it, in a folder beside its own, or beside the package" + where + ")"
+                : "dependency '" + dep + "' cannot be found" + where;
     return {};
   }
   error = "dependency '" + dep + "' cannot be found";

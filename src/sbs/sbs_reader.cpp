@@ -184,7 +184,6 @@ class Reader {
       Dependency dep;
       dep.path = child_v(d, "filename");
       dep.uid = child_v(d, "uid");
-      check_path(dep.path, "dependency");
       deps_[dep.uid] = dep.path;
       pkg.dependencies.push_back(std::move(dep));
     }
@@ -252,59 +251,6 @@ class Reader {
     }
   }
 
-  // Paths must not leave the package folder unless allowed.
-  void check_path(const std::string& p, const std::string& what) {
-    if (p.empty() || p == "?himself") return;
-    auto scheme = p.find("://");
-    if (scheme != std::string::npos && scheme > 1 && !starts_with(p, "file://"))
-      return;  // sbs://, samples://: Substance's own libraries, not filesystem paths
-    std::string path = starts_with(p, "file://") ? p.substr(7) : p;
-    std::replace(path.begin(), path.end(), '\\', '/');
-    bool absolute = !path.empty() && path[0] == '/';
-    if (path.size() >= 2 && std::isalpha(static_cast<unsigned char>(path[0])) && path[1] == ':')
-      absolute = true;
-    bool escapes = absolute;
-    if (!absolute) {
-      int level = 0;
-      for (auto seg : split_path(path)) {
-        if (seg == "..") {
-          if (--level < 0) {
-            escapes = true;
-            break;
-          }
-        } else if (seg != "." && !seg.empty()) {
-          ++level;
-        }
-      }
-    }
-    if (!escapes || opt_.allow_outside_paths) return;
-    if (!opt_.search_paths.empty() && (absolute || !opt_.package_dir.empty())) {
-      namespace fs = std::filesystem;
-      fs::path resolved = absolute ? fs::path(path) : opt_.package_dir / path;
-      resolved = fs::absolute(resolved).lexically_normal();
-      for (const auto& sp : opt_.search_paths) {
-        auto base = fs::absolute(sp).lexically_normal();
-        auto rel = resolved.lexically_relative(base);
-        if (!rel.empty() && *rel.begin() != "..") return;
-      }
-    }
-    fail({}, what,
-         "path '" + p + "' " + (absolute ? "is absolute" : "leaves the package folder") +
-             " (refused; allow it with a search path)");
-  }
-
-  static std::vector<std::string_view> split_path(std::string_view s) {
-    std::vector<std::string_view> out;
-    size_t i = 0;
-    while (i <= s.size()) {
-      size_t j = s.find('/', i);
-      if (j == std::string_view::npos) j = s.size();
-      out.push_back(s.substr(i, j - i));
-      i = j + 1;
-    }
-    return out;
-  }
-
   void read_content(pugi::xml_node content, const std::string& prefix, Package& pkg) {
     for (auto c : content.children()) {
       std::string_view n = c.name();
@@ -329,7 +275,6 @@ class Reader {
     res.kind = child_v(r, "type");
     res.path = child_v(r, "filepath");
     res.embedded = static_cast<bool>(r.child("source").child("binembedded"));
-    if (!res.embedded) check_path(res.path, "resource " + res.identifier);
     return res;
   }
 
@@ -1203,9 +1148,7 @@ Package read_sbs(const std::string& xml, const std::string& file_for_errors,
 
 Package read_sbs_file(const std::filesystem::path& path, const SbsReadOptions& options) {
   std::string xml = read_file(path, options.max_bytes);
-  SbsReadOptions o = options;
-  if (o.package_dir.empty()) o.package_dir = path.parent_path().empty() ? "." : path.parent_path();
-  return read_sbs(xml, path.string(), o);
+  return read_sbs(xml, path.string(), options);
 }
 
 }  // namespace mm

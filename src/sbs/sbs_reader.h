@@ -26,13 +26,9 @@ struct SbsReadOptions {
   const Catalog* catalog = nullptr;   // null: Catalog::builtin()
   uint64_t max_bytes = 256ull << 20;  // larger inputs are refused
   int max_depth = 128;                // deeper XML element nesting is refused
-  // Dependency and resource paths must stay inside the package folder: relative, without `..`
-  // leading outside, not absolute. A path that escapes is accepted only when this is set, or
-  // when it resolves (against `package_dir`) to a place under one of `search_paths`.
-  bool allow_outside_paths = false;
-  std::vector<std::filesystem::path> search_paths;
-  std::filesystem::path package_dir;  // folder of the package (set by read_sbs_file)
-  Diagnostics* notes = nullptr;       // receives notes: custom node types, skipped elements
+  // Dependency and resource paths are transcribed as references, never followed: the reader
+  // opens no file but the package (app/package_open.h resolves what a graph uses).
+  Diagnostics* notes = nullptr;  // receives notes: custom node types, skipped elements
 };
 
 Package read_sbs(const std::string& xml, const std::string& file_for_errors,

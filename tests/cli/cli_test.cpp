@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/image_io.h"
+#include "sbs/sbs_reader.h"
 #include "support/run_cli.h"
 
 namespace mm::test {
@@ -227,7 +228,7 @@ TEST(Cli, InputBinding) {
   EXPECT_NEAR(got.at(5, 2)[1], 0.1f, 1.f / 255.f);
 }
 
-TEST(Cli, BitmapPathsMayNotEscapeTheGraphFolder) {
+TEST(Cli, BitmapPathsResolveAsInDesignerAndTheSandboxConfinesThem) {
   TempDir dir("mm_cli");
   Image secret(2, 2, 4, 1.f);
   write_image(dir / "secret.png", secret);
@@ -245,18 +246,41 @@ nodes:
     return dir.write("graphs/g.yaml", t);
   };
   const fs::path out = dir / "out";
-  for (const std::string& bad : {std::string("../secret.png"), std::string("tex/../../secret.png"),
-                                 (dir / "secret.png").string()}) {
-    fs::path g = graph_with(bad);
+  for (const std::string& outside :
+       {std::string("../secret.png"), std::string("tex/../../secret.png"),
+        (dir / "secret.png").string()}) {
+    SCOPED_TRACE(outside);
+    fs::path g = graph_with(outside);
+    // The user's own files are trusted, as in Designer: paths may leave the graph's folder.
+    fs::remove_all(out);
     CliRun r = run_multimat({"render", g.string(), "-o", out.string(), "--size", "4"});
-    EXPECT_EQ(r.exit_code, 1) << bad;
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NEAR(read_image(out / "height.png").at(1, 1)[0], 1.f, 1.f / 255.f);
+    // Under --sandbox the read is refused, naming the path, why, and the flag that allows it;
+    // the outputs that do not need it are still written.
+    fs::remove_all(out);
+    r = run_multimat({"render", g.string(), "-o", out.string(), "--size", "4", "--sandbox",
+                      (dir / "graphs").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(contains(r.err, "multimat: error: " + g.string() +
-                                    ": graph bm: node bmp: field params.bitmapresourcepath: "));
-    EXPECT_TRUE(contains(r.err, "graph's folder")) << bad;
-    // The failed render leaves nothing behind, not even the output that did evaluate.
-    EXPECT_EQ(file_count(out), 0u) << bad;
+                                    ": graph bm: node bmp: field params.bitmapresourcepath: "))
+        << r.err;
+    EXPECT_TRUE(contains(r.err, "outside the sandbox folder")) << r.err;
+    EXPECT_TRUE(contains(r.err, "add --sandbox DIR for its folder to allow it")) << r.err;
+    EXPECT_TRUE(fs::exists(out / "basecolor.png"));
+    EXPECT_FALSE(fs::exists(out / "height.png"));
+    r = run_multimat({"render", g.string(), "-o", (dir / "strict").string(), "--size", "4",
+                      "--sandbox", (dir / "graphs").string(), "--strict"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
   }
+  // A package outside the sandbox is not opened at all.
   fs::path g = graph_with("tex/ok.png");
+  CliRun r = run_multimat({"render", g.string(), "-o", (dir / "o3").string(), "--sandbox",
+                           (dir / "graphs" / "tex").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "package '" + g.string() + "' resolves to")) << r.err;
+  EXPECT_EQ(file_count(dir / "o3"), 0u);
+  fs::remove_all(out);
   CliRun ok = run_multimat({"render", g.string(), "-o", out.string(), "--size", "4"});
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NEAR(read_image(out / "height.png").at(1, 1)[0], 0.5f, 1.f / 255.f);
@@ -264,6 +288,26 @@ nodes:
   CliRun cwd = run_multimat({"render", "graphs/g.yaml", "-o", "out2", "--size", "4"}, dir.path());
   EXPECT_EQ(cwd.exit_code, 0) << cwd.err;
   EXPECT_TRUE(fs::exists(dir / "out2" / "height.png"));
+  // A bitmap that is nowhere renders as the missing-resource image, with a warning.
+  g = graph_with("C:/Users/someone/textures/gone.png");
+  fs::remove_all(out);
+  r = run_multimat({"render", g.string(), "-o", out.string(), "--size", "16", "--render", "none"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "multimat: warning: " + g.string() +
+                                  ": graph bm: node bmp: field params.bitmapresourcepath: bitmap "
+                                  "'C:/Users/someone/textures/gone.png' not found"))
+      << r.err;
+  Image missing = read_image(out / "height.png");
+  EXPECT_NEAR(missing.at(0, 0)[0], 1.f, 1e-3f);  // squares of 2 px: white, black, ...
+  EXPECT_NEAR(missing.at(2, 0)[0], 0.f, 1e-3f);
+  // Saved on another machine: found by its file name under the package folder.
+  write_image(dir / "graphs" / "tex" / "wood.png", Image(2, 2, 4, 0.25f));
+  g = graph_with(R"(F:\\TEMP_CACHE\\tex\\wood.png)");  // YAML escapes: F:\TEMP_CACHE\...
+  fs::remove_all(out);
+  r = run_multimat({"render", g.string(), "-o", out.string(), "--size", "4", "--render", "none"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(contains(r.err, "warning")) << r.err;
+  EXPECT_NEAR(read_image(out / "height.png").at(1, 1)[0], 0.25f, 1.f / 255.f);
 }
 
 TEST(Cli, RenderWritesOneFilePerOutput) {
@@ -311,40 +355,124 @@ TEST(Cli, MemoryBudget) {
   EXPECT_EQ(file_count(dir / "out"), 0u);
 }
 
-TEST(Cli, PackagePathOnConvertInfoAndRender) {
+TEST(Cli, DependenciesOutsideThePackageConvertWithoutReadingAndRenderByDefault) {
   // CustomDefault.sbs (in Templates/) instances ../GameMaskPacker.sbs, outside its folder.
   const fs::path root = fs::path(MM_SHARED_DIR) / "corpus/sbs/RedpathN__SDTemplate";
-  const fs::path file = root / "Templates/CustomDefault.sbs";
-  if (!fs::exists(file)) GTEST_SKIP() << "corpus not found";
+  if (!fs::exists(root / "Templates/CustomDefault.sbs")) GTEST_SKIP() << "corpus not found";
   TempDir dir("mm_cli");
+  fs::create_directories(dir / "Templates");
+  const fs::path file = dir / "Templates/CustomDefault.sbs";
+  fs::copy_file(root / "Templates/CustomDefault.sbs", file);
+  // convert never reads dependencies: it works with the dependency absent.
   const std::string yaml = (dir / "c.yaml").string();
   CliRun r = run_multimat({"convert", file.string(), yaml});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(contains(r.err, "leaves the package folder"));
-  r = run_multimat({"convert", file.string(), yaml, "--package-path", root.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(yaml));
-  // info reads it strictly, and says where the dependency resolves.
+  r = run_multimat({"convert", file.string(), (dir / "back.sbs").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_sbs_file(dir / "back.sbs").graphs, read_sbs_file(file).graphs);
+  // info says where it would resolve, without reading it.
   r = run_multimat({"info", file.string()});
-  EXPECT_EQ(r.exit_code, 1);
-  r = run_multimat({"info", file.string(), "--package-path", root.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "../GameMaskPacker.sbs -> not found")) << r.out;
+  // With the dependency in place, render inlines it by default (no flag), as Designer would.
+  fs::copy_file(root / "GameMaskPacker.sbs", dir / "GameMaskPacker.sbs");
+  r = run_multimat({"info", file.string()});
   EXPECT_TRUE(contains(r.out, "../GameMaskPacker.sbs -> " +
-                                  (root / "GameMaskPacker.sbs").lexically_normal().string()));
-  // render inlines what the package path resolves: TestGraph instances GBT_Debug_Map of
-  // ../../sd-utilities/dist/GBT_Debug_Utilities.sbsar, whose source .sbs is in the corpus.
+                                  (dir / "GameMaskPacker.sbs").lexically_normal().string()))
+      << r.out;
+  const fs::path out = dir / "out";
+  r = run_multimat(
+      {"render", file.string(), "--size", "32", "--render", "none", "-o", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(file_count(out), 0u);
+  EXPECT_FALSE(contains(r.err, "error")) << r.err;
+  // Under a sandbox that holds the package but not its dependency: refused, named, and the
+  // instance's outputs are not written.
+  r = run_multimat({"render", file.string(), "--size", "32", "--render", "none", "-o",
+                    (dir / "boxed").string(), "--sandbox", (dir / "Templates").string(),
+                    "--strict"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "outside the sandbox folder")) << r.err;
+  // A compiled dependency whose source sits in the collection's src/ folder (dist/ -> src/):
+  // TestGraph instances GBT_Debug_Map of ../../sd-utilities/dist/GBT_Debug_Utilities.sbsar.
   const fs::path gbt = fs::path(MM_SHARED_DIR) / "corpus/sbs/gbtunney__gbt-substance2023";
   const fs::path sheet = gbt / "packages/wallpaper-groups/tests/Contact_Sheet_Examples.sbs";
-  const fs::path out = dir / "out";
   r = run_multimat({"render", sheet.string(), "--graph", "TestGraph", "--size", "32", "--render",
-                    "none", "-o", out.string(), "--package-path", gbt.string()});
+                    "none", "-o", (dir / "gbt").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(out / "basecolor.png"));
-  r = run_multimat({"render", sheet.string(), "--graph", "TestGraph", "--size", "32", "--render",
-                    "none", "-o", (dir / "out2").string()});
+  EXPECT_TRUE(fs::exists(dir / "gbt" / "basecolor.png"));
+}
+
+TEST(Cli, PackagesRenderEveryGraphThatCanAndNameOutputsByIdentifier) {
+  // 8bitifier: two graphs, outputs without usage (identifier "output").
+  const fs::path bit =
+      fs::path(MM_SHARED_DIR) / "corpus/sbs/frugbug__sd-nodes-fj/8bitifier/8bitifier.sbs";
+  if (!fs::exists(bit)) GTEST_SKIP() << "corpus not found";
+  TempDir dir("mm_cli");
+  CliRun r = run_multimat(
+      {"render", bit.string(), "--size", "16", "--render", "none", "-o", (dir / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out/8bitifier_grayscale/output.png"));
+  EXPECT_TRUE(fs::exists(dir / "out/8bitifier_color/output.png"));
+  EXPECT_TRUE(contains(r.err, "multimat: warning: " + bit.string() +
+                                  ": graph 8bitifier_color: node output_1: field params.usage: "
+                                  "output node has no usage"))
+      << r.err;
+  // --list describes each graph and writes nothing.
+  r = run_multimat({"render", bit.string(), "--size", "16", "--list"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out,
+                       "graph 8bitifier_color: 2 nodes\n  output output (no usage) -> "
+                       "output.png\n  input input\n  renders: yes (1 of 1 outputs)\n"))
+      << r.out;
+  // One graph that cannot render is reported; the others render; exit 0 unless --strict.
+  const std::string two = R"(package: two
+---
+graph: good
+nodes:
+- {id: u, type: uniform, params: {outputcolor: [0.5, 0.5, 0.5, 1]}}
+- {id: o, type: output, identifier: Diffuse, in: {inputNodeOutput: u}}
+---
+graph: broken
+nodes:
+- {id: m, type: bitmap}
+- {id: o, type: output, identifier: Gloss, in: {inputNodeOutput: m}}
+---
+graph: open
+nodes:
+- {id: o, type: output, identifier: AO}
+)";
+  fs::path pkg = dir.write("two.yaml", two);
+  r = run_multimat({"render", pkg.string(), "--size", "8", "-o", (dir / "two").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "two/good/Diffuse.png"));
+  EXPECT_TRUE(
+      contains(r.err, "multimat: error: " + pkg.string() + ": graph broken: not rendered: "))
+      << r.err;
+  // An open output renders black, with a warning naming the node and input.
+  EXPECT_TRUE(contains(r.err, "multimat: warning: " + pkg.string() +
+                                  ": graph open: node o: field inputs.inputNodeOutput: input "
+                                  "'inputNodeOutput' is not connected; it renders as black"))
+      << r.err;
+  Image black = read_image(dir / "two/open/AO.png");
+  EXPECT_EQ(black.at(3, 3)[0], 0.f);
+  EXPECT_EQ(black.at(3, 3)[3], 1.f);
+  EXPECT_TRUE(contains(r.err, ": 2 of 3 graphs rendered, 2 outputs written")) << r.err;
+  // The PBR render took the base colour from the output named Diffuse, and says so.
+  EXPECT_TRUE(fs::exists(dir / "two/good/render.png"));
+  EXPECT_TRUE(contains(r.err,
+                       "graph good: render.png takes baseColor from output 'Diffuse' (no "
+                       "usage set)"))
+      << r.err;
+  r = run_multimat(
+      {"render", pkg.string(), "--size", "8", "--strict", "-o", (dir / "strict").string()});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(contains(r.err, "leaves the package folder"));
-  EXPECT_EQ(file_count(dir / "out2"), 0u);
+  // Nothing renders: exit 1.
+  fs::path none = dir.write("none.yaml",
+                            "graph: x\nnodes:\n- {id: m, type: bitmap}\n- {id: o, "
+                            "type: output, identifier: x, in: {inputNodeOutput: m}}\n");
+  r = run_multimat({"render", none.string(), "-o", (dir / "none").string()});
+  EXPECT_EQ(r.exit_code, 1);
 }
 
 TEST(Cli, Validate) {

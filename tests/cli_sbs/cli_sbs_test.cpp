@@ -79,11 +79,17 @@ TEST(CliSbs, InfoSummarizesAFile) {
   EXPECT_NE(r.out.find("graph 8bitifier_grayscale: 2 nodes (1 input, 1 output)"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("round trip ok"), std::string::npos);
-  // A package whose dependency leaves its folder: refused by default, exit 1, reason given.
-  r = run_multimat({"info", corpus("frugbug__sd-nodes-fj/highpass_hq/highpass_hq.sbs").string()});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("leaves the package folder"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("not in the catalog:"), std::string::npos) << r.out;
+  // A package whose dependencies leave its folder: read (they are references), and each local
+  // dependency is shown with the file it resolves to, without reading it.
+  const fs::path hp = corpus("frugbug__sd-nodes-fj/highpass_hq/highpass_hq.sbs");
+  r = run_multimat({"info", hp.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("../icon_base/icon_base.sbs -> " +
+                       fs::absolute(hp.parent_path() / "../icon_base/icon_base.sbs")
+                           .lexically_normal()
+                           .string()),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(CliSbs, InfoOnAFolderWritesTheCoverageTable) {

@@ -94,14 +94,21 @@ TEST(Coverage, TimeoutIsAReason) {
 
 TEST(Coverage, CommandWritesThePage) {
   if (!fs::exists(kSandstone)) GTEST_SKIP() << "corpus not found";
-  // Sandstone is dropped by prep and fails as read at validation: quick at any size.
+  // Sandstone is dropped by prep; as read, its open outputs render black and one of them needs
+  // a bundled material the catalog lacks.
   CliRun r = run_multimat({"coverage", "--quiet", kSandstone.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("# Corpus execution\n", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("512 x 512 px"), std::string::npos);
   EXPECT_NE(r.out.find("| kept by prep | 0 | 0 | - |"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("| all graphs, as read | 1 | 0 | 0.0% |"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| Sandstone.sbs | Sandstone | 6 | no | invalid graph: "), std::string::npos)
+  EXPECT_NE(r.out.find("| Sandstone.sbs | Sandstone | 6 | no | missing node type: node "
+                       "concrete_070_1: "),
+            std::string::npos)
+      << r.out;
+  // The file table: what `render` writes.
+  EXPECT_NE(r.out.find("| Sandstone.sbs | 1 | 0 | 4 / 5 | Sandstone: missing node type: "),
+            std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("| dependency not inlinable | 1 |"), std::string::npos) << r.out;
 }
@@ -136,13 +143,13 @@ TEST(Coverage, PackagePathResolvesCompiledDependencies) {
   EXPECT_NE(md.find("| src/GBT_Repeater.sbs | GBT_Repeater_Color | 14 | yes |  |"),
             std::string::npos)
       << md;
-  EXPECT_EQ(md.find("needs compiled package"), std::string::npos) << md;
+  EXPECT_EQ(md.find("compiled dependency, no source found"), std::string::npos) << md;
   // Without the source of the compiled package the reason says what is missing.
   fs::remove_all(tmp.path() / "value-processor-utilities");
   md = coverage_markdown(run_coverage(o), o);
   EXPECT_NE(md.find("| src/GBT_Repeater.sbs | GBT_Repeater_Color | 14 | no | needs a package: "
-                    "needs compiled package GBT_Value_Processor_Utilities.sbsar, not in the "
-                    "corpus |"),
+                    "compiled dependency, no source found: ../../value-processor-utilities/dist/"
+                    "GBT_Value_Processor_Utilities.sbsar, not in the corpus |"),
             std::string::npos)
       << md;
 }

@@ -22,11 +22,17 @@ const char* kRepeater = "sd-utilities/src/GBT_Repeater.sbs";
 const char* kUtilities = "value-processor-utilities/src/GBT_Value_Processor_Utilities.sbs";
 const char* kFunctions = "functions/src/GBT_Functions.sbs";
 
-// A copy of the three packages in their folders (so the test can add a clashing one).
+// Where the copy keeps the utilities' source: not where GBT_Repeater's dependency
+// (../../value-processor-utilities/dist/GBT_Value_Processor_Utilities.sbsar) or its source
+// folder would be, so only the package path finds it.
+const char* kVendored = "vendor/vpu/GBT_Value_Processor_Utilities.sbs";
+
+// A copy of the three packages (so the test can add a clashing one).
 void copy_packages(const fs::path& to) {
-  for (const char* f : {kRepeater, kUtilities, kFunctions}) {
-    fs::create_directories((to / f).parent_path());
-    fs::copy_file(kGbt / f, to / f);
+  for (auto [from, into] : {std::pair{kRepeater, kRepeater}, std::pair{kUtilities, kVendored},
+                            std::pair{kFunctions, kFunctions}}) {
+    fs::create_directories((to / into).parent_path());
+    fs::copy_file(kGbt / from, to / into);
   }
 }
 
@@ -74,11 +80,31 @@ TEST(PackageSet, CompiledDependencyResolvesThroughThePackagePath) {
       inline_sub_graphs(*pw, *pw->package->find_graph("GBT_Repeater_Color"), without.loader(), io);
   EXPECT_FALSE(rw.kept);
   EXPECT_EQ(rw.category, "dependency not inlinable");
-  EXPECT_NE(rw.reason.find("GBT_Value_Processor_Utilities.sbsar"), std::string::npos) << rw.reason;
+  EXPECT_NE(rw.reason.find("compiled dependency, no source found: "
+                           "../../value-processor-utilities/dist/"
+                           "GBT_Value_Processor_Utilities.sbsar"),
+            std::string::npos)
+      << rw.reason;
+  // As render inlines: the instances that cannot be inlined stay, each with its reason, and
+  // the rest of the graph is kept.
+  PrepGraphOptions lenient = io;
+  lenient.keep_uninlinable = true;
+  PrepGraphResult rl = inline_sub_graphs(*pw, *pw->package->find_graph("GBT_Repeater_Color"),
+                                         without.loader(), lenient);
+  ASSERT_TRUE(rl.kept) << rl.reason;
+  ASSERT_FALSE(rl.left.empty());
+  for (const PrepLeftInstance& l : rl.left) {
+    const Node* n = rl.graph.find(l.node);
+    ASSERT_NE(n, nullptr) << l.node;
+    ASSERT_TRUE(n->custom_def);
+    EXPECT_NE(n->custom_def->unavailable.find("compiled dependency, no source found"),
+              std::string::npos)
+        << n->custom_def->unavailable;
+  }
 
   // Two sources of that name on the package path: an error naming both.
   fs::create_directories(tmp.path() / "copy");
-  fs::copy_file(tmp.path() / kUtilities, tmp.path() / "copy/GBT_Value_Processor_Utilities.sbs");
+  fs::copy_file(tmp.path() / kVendored, tmp.path() / "copy/GBT_Value_Processor_Utilities.sbs");
   PackageSet two({tmp.path() / "sd-utilities"}, {tmp.path()});
   const PrepPackage* pt = two.load(repeater, err);
   ASSERT_NE(pt, nullptr) << err;

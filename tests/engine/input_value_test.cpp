@@ -155,9 +155,7 @@ TEST(InputValue, CorpusValueGraphsExecute) {
                   "packages" / "value-processor-utilities" / "src" /
                   "GBT_Value_Processor_Utilities.sbs";
   if (!fs::exists(file)) GTEST_SKIP() << "corpus not available: " << file;
-  SbsReadOptions ro;
-  ro.allow_outside_paths = true;  // the package depends on a sibling package's function file
-  Package p = read_sbs_file(file, ro);
+  Package p = read_sbs_file(file);
   int executed = 0;
   for (const char* name : {"Float_Value_Graph", "Float_Value_Switch"}) {
     const Graph* g = nullptr;

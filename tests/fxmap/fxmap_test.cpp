@@ -695,9 +695,7 @@ TEST(FxMapCorpus, CorpusFxMapsExecute) {
     if (entry.path().extension() != ".sbs") continue;
     Package pkg;
     try {
-      SbsReadOptions ro;
-      ro.search_paths = {dir};  // packages of one repository depend on each other
-      pkg = read_sbs_file(entry.path(), ro);
+      pkg = read_sbs_file(entry.path());
     } catch (const UserError&) {
       continue;
     }

@@ -172,8 +172,12 @@ TEST(Validate, ReportsEveryProblemAtOnce) {
   EXPECT_TRUE(has(d, "f", "inputs.zzz", "no input 'zzz'"));
   EXPECT_TRUE(has(d, "h", "inputs.input1", "not a node of this graph"));
   EXPECT_TRUE(has(d, "t", "inputs.input1", "no output 'nope'"));
-  EXPECT_TRUE(has(d, "o1", "params.usage", "no usage"));
-  EXPECT_TRUE(has(d, "o2", "inputs.inputNodeOutput", "not connected"));
+  // Designer renders both: an output without usage is written by identifier, an open one is
+  // black. Warnings, not errors.
+  EXPECT_TRUE(has(d, "o1", "params.usage", "no usage", Severity::Warning));
+  EXPECT_TRUE(has(d, "o2", "inputs.inputNodeOutput", "renders as black", Severity::Warning));
+  EXPECT_FALSE(has(d, "o1", "params.usage", "no usage"));
+  EXPECT_FALSE(has(d, "o2", "inputs.inputNodeOutput", "not connected"));
   EXPECT_TRUE(has(d, "o2", "params.identifier", "no identifier"));
   for (const auto& x : d) EXPECT_EQ(x.graph, "bad");
 }

@@ -1000,9 +1000,7 @@ TEST(LibFilterCorpus, InstancesBindToTheCatalog) {
     if (e.path().extension() != ".sbs") continue;
     Package p;
     try {
-      SbsReadOptions o;
-      o.allow_outside_paths = true;  // only reading the node types
-      p = read_sbs_file(e.path(), o);
+      p = read_sbs_file(e.path());
     } catch (const UserError& err) {
       unread.push_back(e.path().filename().string() + ": " + err.what());
       continue;

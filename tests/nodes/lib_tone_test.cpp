@@ -906,9 +906,7 @@ TEST(LibToneCorpus, InstancesBindToTheCatalog) {
     if (e.path().extension() != ".sbs") continue;
     Package pkg;
     try {
-      SbsReadOptions opts;
-      opts.allow_outside_paths = true;  // only reading: dependencies are not opened
-      pkg = read_sbs_file(e.path(), opts);
+      pkg = read_sbs_file(e.path());
     } catch (const std::exception&) {
       continue;  // the reader's own tests cover unreadable files
     }

@@ -481,9 +481,7 @@ TEST(LibXformCorpus, InstancesBindToTheCatalog) {
     if (e.path().extension() != ".sbs") continue;
     Package p;
     try {
-      SbsReadOptions opts;
-      opts.allow_outside_paths = true;  // some packages depend on a sibling folder
-      p = read_sbs_file(e.path(), opts);
+      p = read_sbs_file(e.path());
     } catch (const UserError&) {
       continue;
     }

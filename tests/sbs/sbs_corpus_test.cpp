@@ -33,17 +33,14 @@ std::vector<fs::path> corpus_files() {
   return out;
 }
 
-// Options for the corpus: its packages link files outside their folders (user temp folders,
-// sibling projects), which the reader refuses by default.
+// The reader's options for the corpus (the defaults: references are never followed).
 SbsReadOptions corpus_options() {
-  SbsReadOptions o;
-  o.allow_outside_paths = true;
-  return o;
+  return {};
 }
 
-// Files refused with the default options: a dependency or resource path leaves the package
-// folder (sibling projects, user temp folders). Each is expected, with its precise reason.
-const std::map<std::string, std::string> kExpectedStrictFailures = {
+// Files whose dependency or resource paths leave the package folder (sibling projects, user
+// temporary folders), and the kind of reference. They read: references are transcribed.
+const std::map<std::string, std::string> kOutsideReferences = {
     {"RedpathN__SDTemplate/Templates/CustomDefault.sbs", "dependency"},
     {"frugbug__sd-nodes-fj/centred_auto_levels/centred_auto_levels.sbs", "dependency"},
     {"frugbug__sd-nodes-fj/highpass_hq/highpass_hq.sbs", "dependency"},
@@ -95,27 +92,45 @@ const std::map<std::string, std::string> kExpectedStrictFailures = {
 
 }  // namespace
 
-TEST(SbsCorpus, StrictReadFailsOnlyAsListed) {
-  int ok = 0, refused = 0;
+// A reference that leaves the package folder: `..` above it, or an absolute path.
+bool leaves_folder(const std::string& path) {
+  if (path.empty() || path == "?himself" || path.find("://") != std::string::npos) return false;
+  std::string p = path;
+  std::replace(p.begin(), p.end(), '\\', '/');
+  if (p[0] == '/' || (p.size() > 1 && p[1] == ':')) return true;
+  int level = 0;
+  for (const auto& part : fs::path(p)) {
+    if (part == "..") {
+      if (--level < 0) return true;
+    } else if (part != "." && !part.empty()) {
+      ++level;
+    }
+  }
+  return false;
+}
+
+TEST(SbsCorpus, ReferencesOutsideThePackageAreTranscribed) {
+  int outside = 0;
   for (const auto& f : corpus_files()) {
     std::string rel = fs::relative(f, corpus_dir()).generic_string();
     SCOPED_TRACE(rel);
-    auto it = kExpectedStrictFailures.find(rel);
-    try {
-      read_sbs_file(f);
-      ++ok;
-      EXPECT_EQ(it, kExpectedStrictFailures.end()) << "expected a refusal";
-    } catch (const UserError& e) {
-      ++refused;
-      ASSERT_NE(it, kExpectedStrictFailures.end()) << e.diagnostic().to_string();
-      EXPECT_EQ(e.diagnostic().field, it->second);
-      EXPECT_NE(e.diagnostic().message.find("leaves the package folder"), std::string::npos)
-          << e.diagnostic().message;
-      EXPECT_NE(e.diagnostic().file.find(rel), std::string::npos);
+    Package p;
+    ASSERT_NO_THROW(p = read_sbs_file(f));
+    std::string kind;
+    for (const auto& d : p.dependencies)
+      if (kind.empty() && leaves_folder(d.path)) kind = "dependency";
+    for (const auto& r : p.resources)
+      if (kind.empty() && !r.embedded && leaves_folder(r.path)) kind = "resource " + r.identifier;
+    auto it = kOutsideReferences.find(rel);
+    if (kind.empty()) {
+      EXPECT_EQ(it, kOutsideReferences.end()) << "expected a reference outside the folder";
+      continue;
     }
+    ++outside;
+    ASSERT_NE(it, kOutsideReferences.end()) << kind;
+    EXPECT_EQ(kind, it->second);
   }
-  EXPECT_EQ(ok, 59);
-  EXPECT_EQ(refused, static_cast<int>(kExpectedStrictFailures.size()));
+  EXPECT_EQ(outside, static_cast<int>(kOutsideReferences.size()));
 }
 
 TEST(SbsCorpus, EveryFileReads) {
@@ -365,7 +380,7 @@ TEST(SbsInfo, SimpleTokensAndCompactStatistics) {
 
   fs::path f = corpus_dir() / "RedpathN__SDTemplate" / "GameMaskPacker.sbs";
   SbsFileInfo info = sbs_file_info(f);
-  ASSERT_TRUE(info.read_ok) << info.strict_error;
+  ASSERT_TRUE(info.read_ok) << info.error;
   std::string xml = read_file(f);
   EXPECT_EQ(info.sbs_bytes, xml.size());
   EXPECT_EQ(info.sbs_tokens, simple_token_count(xml));

@@ -318,36 +318,27 @@ TEST(SbsErrors, UnknownElementsAreToleratedWithANote) {
   EXPECT_TRUE(noted);
 }
 
-TEST(SbsErrors, PathsMustStayInsideThePackage) {
+// References to dependencies and resources are transcribed, wherever they lead: the reader
+// opens no file but the package, so a path cannot make it read anything.
+TEST(SbsErrors, ReferencesAreTranscribedNotFollowed) {
   auto dep = [](const std::string& path) {
     return "<dependency><filename v=\"" + path +
            "\"/><uid v=\"9\"/><type v=\"package\"/></dependency>";
   };
-  for (std::string bad : {"../other.sbs", "a/../../other.sbs", "/etc/passwd", "C:/x.sbs",
-                          "..\\x.sbs", "file:///etc/x.sbs"}) {
-    SCOPED_TRACE(bad);
-    auto d = read_error(package("", dep(bad)));
-    EXPECT_EQ(d.field, "dependency");
-    EXPECT_NE(d.message.find("refused"), std::string::npos) << d.message;
+  for (std::string path :
+       {"../other.sbs", "a/../../other.sbs", "/etc/passwd", "C:/x.sbs", "..\\x.sbs",
+        "file:///etc/x.sbs", "sub/other.sbs", "sbs://pattern_shape.sbs", "?himself"}) {
+    SCOPED_TRACE(path);
+    Package p = read_sbs(package("", dep(path)), "x.sbs");
+    ASSERT_EQ(p.dependencies.size(), 1u);
+    EXPECT_EQ(p.dependencies[0].path, path);
   }
-  // Inside the folder, library and self references are fine.
-  for (std::string ok : {"sub/other.sbs", "a/../b.sbs", "sbs://pattern_shape.sbs", "?himself"})
-    EXPECT_NO_THROW(read_sbs(package("", dep(ok)), "ok.sbs")) << ok;
-  // A resource that escapes.
-  auto d = read_error(package("", "",
-                              "<resource><identifier v=\"r\"/><type v=\"bitmap\"/>"
-                              "<filepath v=\"../../img.png\"/></resource>"));
-  EXPECT_EQ(d.field, "resource r");
-  // Allowed explicitly, or by a search path that contains the target.
-  SbsReadOptions allow;
-  allow.allow_outside_paths = true;
-  EXPECT_NO_THROW(read_sbs(package("", dep("../other.sbs")), "x.sbs", allow));
-  SbsReadOptions search;
-  search.package_dir = "/data/pkgs/mine";
-  search.search_paths = {"/data/pkgs"};
-  EXPECT_NO_THROW(read_sbs(package("", dep("../shared/lib.sbs")), "x.sbs", search));
-  auto d2 = read_error(package("", dep("../../elsewhere/lib.sbs")), search);
-  EXPECT_NE(d2.message.find("leaves the package folder"), std::string::npos);
+  Package p = read_sbs(package("", "",
+                               "<resource><identifier v=\"r\"/><type v=\"bitmap\"/>"
+                               "<filepath v=\"../../img.png\"/></resource>"),
+                       "x.sbs");
+  ASSERT_EQ(p.resources.size(), 1u);
+  EXPECT_EQ(p.resources[0].path, "../../img.png");
 }
 
 TEST(SbsErrors, SizeAndDepthLimitsAndDoctype) {
@@ -368,22 +359,14 @@ TEST(SbsErrors, SizeAndDepthLimitsAndDoctype) {
   EXPECT_NE(d.message.find("DOCTYPE"), std::string::npos) << d.message;
 }
 
-TEST(SbsErrors, FileVariantNamesTheFileAndSetsThePackageDir) {
+TEST(SbsErrors, FileVariantNamesTheFile) {
   fs::path dir = fs::temp_directory_path() / "mm_sbs_file_test";
   fs::create_directories(dir / "pkg");
   {
     std::ofstream(dir / "pkg" / "a.sbs")
         << package("", "<dependency><filename v=\"../lib/b.sbs\"/><uid v=\"9\"/></dependency>");
   }
-  SbsReadOptions o;
-  o.search_paths = {dir};
-  EXPECT_NO_THROW(read_sbs_file(dir / "pkg" / "a.sbs", o));
-  try {
-    read_sbs_file(dir / "pkg" / "a.sbs");
-    ADD_FAILURE() << "no error";
-  } catch (const UserError& e) {
-    EXPECT_NE(e.diagnostic().file.find("a.sbs"), std::string::npos);
-  }
+  EXPECT_NO_THROW(read_sbs_file(dir / "pkg" / "a.sbs"));  // ../lib/b.sbs is not opened
   try {
     read_sbs_file(dir / "missing.sbs");
     ADD_FAILURE() << "no error";

@@ -28,9 +28,7 @@ CorpusBinding corpus_binding(const CorpusBindingQuery& q) {
     }
     Package p;
     try {
-      SbsReadOptions opts;
-      opts.allow_outside_paths = true;
-      p = read_sbs_file(dir / f, opts);
+      p = read_sbs_file(dir / f);
     } catch (const UserError& err) {
       out.unread.push_back(f + ": " + err.what());
       continue;
