@@ -20,3 +20,9 @@ params:
      doc: "Number of cells along X"}
   - {name: Interstice_Width, type: float, default: 0.5, min: 0, max: 1,
      doc: "Width of the dark walls between cells"}
+versions:
+  - id: legacy_package
+    package: sbs://alveolus.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Alveolus: output}

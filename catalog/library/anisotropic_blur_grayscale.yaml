@@ -23,3 +23,7 @@ params:
      doc: "Direction of the long axis, in turns"}
   - {name: Quality, type: bool, default: false,
      doc: "Three passes per axis instead of two: a smoother, more Gaussian ellipse"}
+versions:
+  - id: shared_package
+    package: sbs://anisotropic_blur.sbs
+    source: "corpus: frugbug/sd-nodes-fj@b4245bec wood_grain/wood_grain.sbs"

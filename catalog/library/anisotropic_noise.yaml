@@ -32,3 +32,12 @@ params:
      doc: "Fade curve: 0 linear, 1 smooth (Gaussian-like)"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Slides every strip along its length by this many periods; loops at 1"}
+versions:
+  - id: legacy_package
+    package: sbs://anisotropic_noise.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    params:
+      Y_By_Resolution: Y_Amount_By_Resolution
+      Disorder: disorder

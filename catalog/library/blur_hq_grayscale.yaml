@@ -20,3 +20,9 @@ params:
      doc: "Blur radius in pixels of a 256 px image (scaled with the size)"}
   - {name: Quality, type: bool, default: false,
      doc: "Adds a second chain of four directions for a rounder kernel (twice the cost)"}
+versions:
+  - id: shared_package
+    package: sbs://blur_hq.sbs
+    source: >-
+      corpus: frugbug/sd-nodes-fj@b4245bec highpass_hq/highpass_hq.sbs; frugbug/sd-nodes-fj@b4245bec
+      wood_grain/wood_grain.sbs

@@ -21,3 +21,12 @@ params:
      doc: "Turns the displacement of every ingredient by this many turns; loops at 1"}
   - {name: roughness, type: float, default: 0.5, min: 0, max: 1, hard_min: 0,
      doc: "Balance of the octaves: a higher value gives rougher spot edges and more speckles"}
+versions:
+  - id: legacy_package
+    package: sbs://bnw_spots_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      grondag/Hard-Science-Old@1217ff8e textures/procedural/stone.sbs
+    outputs: {BnW_Spots: output}
+    params:
+      Disorder: disorder

@@ -17,3 +17,18 @@ params:
      doc: "Grid subdivision: a higher value gives more, smaller features (integer, so the noise tiles)"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Moves every ingredient on a closed loop by this many turns; loops at 1, used to animate"}
+versions:
+  - id: noise_package
+    package: sbs://noise_bnw_spots_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    outputs: {output: BnW_Spots_2}
+  - id: legacy_disorder
+    package: sbs://bnw_spots_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    params:
+      Disorder: disorder

@@ -18,3 +18,19 @@ params:
      doc: "Grid subdivision: a higher value gives more, smaller features (integer, so the noise tiles)"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Moves every ingredient on a closed loop by this many turns; loops at 1, used to animate"}
+versions:
+  - id: noise_package
+    package: sbs://noise_bnw_spots_3.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids); mit-gfx/diffmat-legacy@6868c064 diffmat/sbs/japanese_temple_parquet.sbs (dependency)
+    outputs: {output: BnW_Spots_3}
+  - id: legacy_disorder
+    package: sbs://bnw_spots_3.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs); grondag/Hard-Science-Old@1217ff8e textures/procedural/Animated_Spots_3.sbs (copy of the
+      graph, parameter Disorder)
+    params:
+      Disorder: disorder

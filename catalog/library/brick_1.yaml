@@ -21,3 +21,24 @@ params:
      doc: "Width of the bevel as a fraction of the brick half height"}
   - {name: Gap, type: float, default: 0.1, min: 0, max: 1,
      doc: "Width of the mortar as a fraction of the brick half height"}
+versions:
+  - id: legacy_package
+    package: sbs://brick_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    outputs: {Brick: Bricks}
+    params:
+      Interstice_Width: Gap
+      Edge_Smoothness: Bevel
+  - id: pattern_package
+    package: sbs://pattern_brick_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    outputs: {output: Bricks}
+    params:
+      scale: Tiling
+      interstice_width: Gap
+      edge_smoothness: Bevel

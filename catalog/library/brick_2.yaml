@@ -23,3 +23,24 @@ params:
      doc: "How much each brick is darkened at random (0: all bricks white)"}
   - {name: Lum_seed, type: int, default: 0, min: 0, max: 1000,
      doc: "Seed of the random brick brightness, on top of the node seed"}
+versions:
+  - id: legacy_package
+    package: sbs://brick_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    outputs: {Brick_2: Bricks}
+    params:
+      Interstice_Width: Gap
+      Edge_Smoothness: Bevel
+  - id: pattern_package
+    package: sbs://pattern_brick_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    outputs: {output: Bricks}
+    params:
+      scale: Tiling
+      interstice_width: Gap
+      edge_smoothness: Bevel

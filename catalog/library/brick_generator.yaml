@@ -36,3 +36,20 @@ params:
      doc: "Brick tilt: maximum along x, along y, balance, variation (share of tilted bricks)"}
   - {name: offset, type: float2, default: [0.5, 0], min: 0, max: 1,
      doc: "Row offset in bricks (x) and its random part (y)"}
+versions:
+  - id: designer_ids
+    package: sbs://brick_generator.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids); code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs)
+    params:
+      Offset: offset
+  - id: pattern_package
+    package: sbs://pattern_brick_generator.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    params:
+      Offset: offset

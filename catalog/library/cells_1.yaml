@@ -21,3 +21,14 @@ params:
      doc: "Grid subdivision: the number of cells along each side"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Turns every cell's point around its cell centre by this many turns; loops at 1"}
+versions:
+  - id: legacy_package
+    package: sbs://cells_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      grondag/Hard-Science-Old@1217ff8e textures/procedural/Basalt.sbs; code index file 72639237868
+      (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    outputs: {Cells: output}
+    params:
+      Distance: {to: scale, scale: 2}
+      Disorder: disorder

@@ -22,3 +22,13 @@ params:
      doc: "Width of the walls, as a fraction of a cell"}
   - {name: invert, type: bool, default: false,
      doc: "Black cells and white walls instead"}
+versions:
+  - id: legacy_package
+    package: sbs://cells_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    outputs: {Cells_2: output}
+    params:
+      Distance: {to: scale, scale: 2}
+      Disorder: disorder

@@ -22,3 +22,19 @@ params:
      doc: "Sharper, thinner walls towards 1"}
   - {name: invert, type: bool, default: false,
      doc: "Dark cells and bright walls instead"}
+versions:
+  - id: noise_package
+    package: sbs://noise_cells_3.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    outputs: {output: Cells_3}
+  - id: legacy_distance
+    package: sbs://cells_3.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs); grondag/Hard-Science-Old@1217ff8e textures/procedural/Basalt.sbs
+    params:
+      Distance: {to: scale, scale: 2}
+      Disorder: disorder

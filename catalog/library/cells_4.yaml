@@ -17,3 +17,13 @@ params:
      doc: "Grid subdivision: a higher value gives more, smaller features (integer, so the noise tiles)"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Turns every cell's point around its cell centre by this many turns; loops at 1"}
+versions:
+  - id: legacy_package
+    package: sbs://cells_4.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    outputs: {Cells_4: output}
+    params:
+      Distance: {to: scale, scale: 2}
+      Disorder: disorder

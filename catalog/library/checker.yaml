@@ -16,3 +16,9 @@ outputs:
 params:
   - {name: Tiling, type: int, default: 4, min: 1, max: 16, hard_min: 1, hard_max: 256,
      doc: "Number of 2 x 2 black/white pairs along each side"}
+versions:
+  - id: legacy_package
+    package: sbs://checker_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Checker: output}

@@ -19,3 +19,9 @@ params:
      doc: "Lower bound"}
   - {name: max, type: float, default: 1, min: 0, max: 1,
      doc: "Upper bound"}
+versions:
+  - id: shared_package
+    package: sbs://clamp.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

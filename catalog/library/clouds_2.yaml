@@ -18,3 +18,14 @@ params:
      doc: "Grid subdivision of the lowest octave: a higher value gives a denser noise"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Turns the displacement of every ingredient by this many turns; loops at 1"}
+versions:
+  - id: legacy_package
+    package: sbs://clouds_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      grondag/Hard-Science-Old@aba48e58
+      textures/procedural/scratch/PW_ConcreteWall001/PW_ConcreteWall001.sbs (format 1.1.0.15151, instance
+      parameters and outputs)
+    outputs: {Clouds_2: output}
+    params:
+      Disorder: disorder

@@ -18,3 +18,19 @@ params:
      doc: "Global scale: the number of cells along each side"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Phase-shifts the feature points around their cells (in turns) for small variations"}
+versions:
+  - id: legacy_package
+    package: sbs://crystal_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      grondag/Hard-Science-Old@aba48e58
+      textures/procedural/scratch/PW_ConcreteWall001/PW_ConcreteWall001.sbs (format 1.1.0.15151, instance
+      parameters and outputs); code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for
+      old and new library graphs)
+    outputs: {Crystal: output}
+    params:
+      Disorder: disorder
+      Warp_Intensity:
+        type: float
+        default: 0
+        ignored: "warps the legacy crystal cells; the current entry has no warp"

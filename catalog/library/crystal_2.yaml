@@ -16,3 +16,11 @@ params:
      doc: "Grid subdivision: a higher value gives more, smaller features (integer, so the noise tiles)"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Moves every ingredient on a closed loop by this many turns; loops at 1, used to animate"}
+versions:
+  - id: legacy_package
+    package: sbs://crystal_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Crystal_2: output}
+    params:
+      Disorder: disorder

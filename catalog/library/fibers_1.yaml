@@ -14,3 +14,14 @@ note: >-
   [uncertain].
 outputs:
   - {name: Fibers_1, type: gray, doc: "The strands"}
+versions:
+  - id: pattern_package
+    package: sbs://pattern_fibers_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {output: Fibers_1}
+  - id: legacy_output
+    package: sbs://fibers_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Rope: Fibers_1}

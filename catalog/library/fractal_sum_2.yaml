@@ -15,3 +15,11 @@ outputs:
 params:
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Moves every ingredient on a closed loop by this many turns; loops at 1, used to animate"}
+versions:
+  - id: legacy_package
+    package: sbs://fractal_sum_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Fractal_Sum_2: output}
+    params:
+      Disorder: disorder

@@ -30,3 +30,20 @@ params:
      doc: "Contrast of the final result: narrows the Levels window around 0.5"}
   - {name: global_opacity, type: float, default: 1, min: 0, max: 2, hard_min: 0,
      doc: "Opacity of the summed octaves; high values burn areas to white"}
+versions:
+  - id: legacy_package
+    package: sbs://fractal_sum_base.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      grondag/Hard-Science-Old@aba48e58
+      textures/procedural/scratch/PW_ConcreteWall001/PW_ConcreteWall001.sbs (format 1.1.0.15151, instance
+      parameters and outputs); grondag/Hard-Science-Old@1217ff8e textures/procedural/stone.sbs
+      (1.1.0.15151); code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new
+      library graphs)
+    outputs: {Fractal_Sum_Base: output}
+    params:
+      Roughness: roughness
+      MinLevel: min_level
+      MaxLevel: max_level
+      GlobalOpacity: global_opacity
+      Disorder: disorder

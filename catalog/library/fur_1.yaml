@@ -14,3 +14,14 @@ note: >-
   [uncertain].
 outputs:
   - {name: Fur_1, type: gray, doc: "The strands"}
+versions:
+  - id: noise_package
+    package: sbs://noise_fur_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {output: Fur_1}
+  - id: legacy_output
+    package: sbs://fur_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Fur: Fur_1}

@@ -14,3 +14,9 @@ note: >-
   comes from the corpus instance.
 outputs:
   - {name: Fur_2, type: gray, doc: "The strands"}
+versions:
+  - id: noise_package
+    package: sbs://noise_fur_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {output: Fur_2}

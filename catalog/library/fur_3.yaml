@@ -14,3 +14,10 @@ note: >-
   [uncertain].
 outputs:
   - {name: Fur_3, type: gray, doc: "The strands"}
+versions:
+  - id: noise_package
+    package: sbs://noise_fur_3.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      mit-gfx/diffmat-legacy@6868c064 diffmat/sbs/japanese_temple_parquet.sbs (dependency)
+    outputs: {output: Fur_3}

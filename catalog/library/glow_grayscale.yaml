@@ -23,3 +23,8 @@ params:
      doc: "How far the glow reaches, in pixels of a 256 px image"}
   - {name: Glow_Color, type: float4, default: [1, 1, 1, 1], min: 0, max: 1,
      doc: "Colour of the glow (its luma counts here)"}
+versions:
+  - id: shared_package
+    package: sbs://glow.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)

@@ -20,3 +20,9 @@ params:
      doc: "Steepens the map around middle gray; 1 is nearly a black-and-white cut"}
   - {name: invert, type: bool, default: false,
      doc: "Inverts the result (after Balance and Contrast)"}
+versions:
+  - id: noise_package
+    package: sbs://noise_grunge_map_001.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      leegoonz/MaterialX_batchInstall@3acb02e4 sdmatxplugin/data/samples/Floor/Floor.sbs

@@ -20,3 +20,8 @@ params:
      doc: "Steepens the map around middle gray; 1 is nearly a black-and-white cut"}
   - {name: invert, type: bool, default: false,
      doc: "Inverts the result (after Balance and Contrast)"}
+versions:
+  - id: legacy_package
+    package: sbs://grunge_map_006.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)

@@ -22,3 +22,9 @@ params:
      doc: "Inverts the result (after Balance and Contrast)"}
   - {name: cracks, type: float, default: 0.5, min: 0, max: 1,
      doc: "Amount of cracks carved into the grime"}
+versions:
+  - id: noise_package
+    package: sbs://noise_grunge_map_010.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      leegoonz/MaterialX_batchInstall@3acb02e4 sdmatxplugin/data/samples/Floor/Floor.sbs

@@ -15,3 +15,9 @@ outputs:
 params:
   - {name: Radius, type: float, default: 6, min: 0, max: 64, hard_min: 0,
      doc: "Size of the detail kept, in pixels of a 256 px image; larger keeps coarser detail"}
+versions:
+  - id: shared_package
+    package: sbs://highpass.sbs
+    source: >-
+      corpus: frugbug/sd-nodes-fj@b4245bec grunge_master/grunge_master.sbs; frugbug/sd-nodes-fj@b4245bec
+      highpass_hq/highpass_hq.sbs

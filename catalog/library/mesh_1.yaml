@@ -18,3 +18,9 @@ params:
      doc: "Number of 2 x 2 wire weave units along each side"}
   - {name: Rotate_45_Degrees, type: bool, default: false,
      doc: "Turns the mesh by 45 degrees (wires along the diagonals)"}
+versions:
+  - id: legacy_package
+    package: sbs://mesh_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Mesh: output}

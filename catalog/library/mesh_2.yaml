@@ -17,3 +17,9 @@ params:
      doc: "Number of holes along each side"}
   - {name: Rotate_45_Degrees, type: bool, default: false,
      doc: "Turns the grid of holes by 45 degrees"}
+versions:
+  - id: legacy_package
+    package: sbs://mesh_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Mesh_2: output}

@@ -28,3 +28,7 @@ params:
      doc: "Keep the right side and reflect it onto the left instead"}
   - {name: invert_y, type: bool, default: false,
      doc: "Keep the lower side and reflect it onto the upper instead"}
+versions:
+  - id: shared_package
+    package: sbs://mirror.sbs
+    source: "corpus: i-yam-jeremy/sd-l-system@18d89068 L-System.sbs"

@@ -29,3 +29,23 @@ params:
      doc: "Random variation of each disc's angle, up to plus or minus this many turns"}
   - {name: global_opacity, type: float, default: 1, min: 0, max: 1,
      doc: "Strength of the discs: 0 leaves a flat base gray, 1 the full additions and subtractions"}
+versions:
+  - id: legacy_package
+    package: sbs://moisture_noise.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      grondag/Hard-Science-Old@aba48e58
+      textures/procedural/scratch/PW_ConcreteWall001/PW_ConcreteWall001.sbs (format 1.1.0.15151, instance
+      parameters and outputs); grondag/Hard-Science-Old@1217ff8e textures/procedural/stone.sbs
+      (1.1.0.15151)
+    outputs: {Moisture_Noise: output}
+    params:
+      Disorder: disorder
+      Pattern_size_width:
+        type: float
+        default: 100
+        ignored: "percent width of the discs; pattern_size is one float2, no per-component map"
+      Pattern_size_height:
+        type: float
+        default: 100
+        ignored: "percent height of the discs; see Pattern_size_width"

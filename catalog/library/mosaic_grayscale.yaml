@@ -20,3 +20,10 @@ params:
      doc: "Number of warp passes (quality); 0 passes the image through"}
   - {name: Intensity, type: float, default: 0.5, min: 0, max: 1,
      doc: "Strength of the effect (total travel)"}
+versions:
+  - id: shared_package
+    package: sbs://mosaic.sbs
+    source: >-
+      grondag/Hard-Science-Old@aba48e58
+      textures/procedural/scratch/PW_ConcreteWall001/PW_ConcreteWall001.sbs (format 1.1.0.15151, instance
+      parameters and outputs)

@@ -25,3 +25,10 @@ params:
      doc: "Warp distance in pixels of a 256 px image (times the intensity map)"}
   - {name: warp_angle, type: float, default: 0, min: 0, max: 1,
      doc: "Direction of the first axis, in turns"}
+versions:
+  - id: shared_package
+    package: sbs://multi_directional_warp.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs); code index file 79793595384 (JSON dump of the current Designer library: packages, ports,
+      parameter ids)

@@ -25,3 +25,7 @@ params:
      doc: "Warp distance in pixels of a 256 px image (times the intensity map)"}
   - {name: warp_angle, type: float, default: 0, min: 0, max: 1,
      doc: "Direction of the first axis, in turns"}
+versions:
+  - id: shared_package
+    package: sbs://multi_directional_warp.sbs
+    source: "corpus: frugbug/sd-nodes-fj@b4245bec rock_generator/rock_generator.sbs"

@@ -31,3 +31,9 @@ params:
      doc: "Number of passes; more gives a smoother blur"}
   - {name: Blades, type: int, default: 5, min: 1, max: 9, hard_min: 1, hard_max: 32,
      doc: "Taps per pass around the ellipse (like aperture blades)"}
+versions:
+  - id: shared_package
+    package: sbs://non_uniform_blur.sbs
+    source: >-
+      corpus: grondag/Hard-Science-Old@1217ff8e textures/procedural/Bruno_Caustics_Generator.sbs;
+      grondag/Hard-Science-Old@1217ff8e textures/procedural/stone.sbs

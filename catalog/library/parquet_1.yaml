@@ -27,3 +27,10 @@ params:
      doc: "Rounded edge of every plank as a fraction of half its width (0: sharp)"}
   - {name: luminance_random, type: float, default: 0.6, min: 0, max: 1,
      doc: "Random dimming of each plank (fraction)"}
+versions:
+  - id: designer_ids
+    package: sbs://parquet_1.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)
+    params:
+      Luminance_Variation: luminance_random

@@ -15,3 +15,12 @@ outputs:
 params:
   - {name: metal_color, type: enum, default: gold, enum: [gold, silver, aluminium, iron, copper, titanium, nickel, cobalt, platinum],
      doc: "The metal"}
+versions:
+  - id: designer_ids
+    package: sbs://pbr_metal_reflectance.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids); AdobeDocs/substance-3d-designer.en help/compositing-graphs/nodes-reference-for-com/node-librar
+      y/material-filters/pbr-utilities/pbr-metal-reflectance/pbr-metal-reflectance.md (metal order)
+    params:
+      metal_colors: metal_color

@@ -17,3 +17,11 @@ params:
      doc: "Grid subdivision: a higher value gives more, smaller features (integer, so the noise tiles)"}
   - {name: disorder, type: float, default: 0, min: 0, max: 1,
      doc: "Moves every ingredient on a closed loop by this many turns; loops at 1, used to animate"}
+versions:
+  - id: legacy_disorder
+    package: sbs://perlin_noise_1.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs); grondag/Hard-Science-Old@1217ff8e textures/procedural/stone.sbs (1.1.0.15151)
+    params:
+      Disorder: disorder

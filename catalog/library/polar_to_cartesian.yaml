@@ -13,3 +13,9 @@ inputs:
   - {name: input, type: color, primary: true, doc: "Image to convert; unconnected reads as transparent black"}
 outputs:
   - {name: output, type: color, doc: "The image in Cartesian coordinates"}
+versions:
+  - id: shared_package
+    package: sbs://cartesian_polar_transformation.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

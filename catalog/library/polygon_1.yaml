@@ -25,3 +25,9 @@ params:
      doc: "Width and height multipliers of every slice; (1, 1) joins them into the polygon"}
   - {name: Scale, type: float, default: 1, min: 0, max: 2,
      doc: "Size of the polygon: its circumradius relative to half the image"}
+versions:
+  - id: legacy_package
+    package: sbs://polygon_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Polygon: output}

@@ -27,3 +27,9 @@ params:
      doc: "Bends the sides: positive bulges them into a disc, negative hollows them into a star"}
   - {name: Gradient, type: float, default: 0, min: 0, max: 1,
      doc: "Width of a ramp from the rim inward (fraction of the radius); 0 is a flat fill"}
+versions:
+  - id: legacy_package
+    package: sbs://polygon_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Polygon_2: output}

@@ -15,3 +15,9 @@ outputs:
 params:
   - {name: exponent, type: float, default: 4, min: 0, max: 10, hard_min: 0,
      doc: "Exponent applied to every value"}
+versions:
+  - id: shared_package
+    package: sbs://pow.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

@@ -32,3 +32,9 @@ params:
      doc: "Where the image's bottom-right corner goes (UV)"}
   - {name: background_color, type: float4, default: [0, 0, 0, 1], min: 0, max: 1,
      doc: "Gray level outside the quad (first component)"}
+versions:
+  - id: shared_package
+    package: sbs://quad_transform.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

@@ -16,3 +16,8 @@ outputs:
 params:
   - {name: Quantize, type: int, default: 3, min: 2, max: 32, hard_min: 2, hard_max: 256,
      doc: "Number of levels"}
+versions:
+  - id: shared_package
+    package: sbs://quantize.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)

@@ -34,3 +34,9 @@ params:
      doc: "Translation in UV, snapped to whole pixels so the image stays crisp"}
   - {name: rotation, type: float, default: 0, min: -1, max: 1,
      doc: "Rotation in turns (snapped when tile_safe_rotation is on)"}
+versions:
+  - id: shared_package
+    package: sbs://safe_transform.sbs
+    source: >-
+      corpus: RedpathN/SDTemplate@362bc0d6 GameMaskPacker.sbs; RedpathN/SDTemplate@362bc0d6
+      Templates/CustomDefault.sbs

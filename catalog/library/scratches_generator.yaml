@@ -55,3 +55,8 @@ params:
      doc: "Which ends of every scratch fade out"}
   - {name: fade_length, type: float, default: 0.2, min: 0, max: 1,
      doc: "Fraction of the scratch length over which it fades"}
+versions:
+  - id: legacy_package
+    package: sbs://scratches_generator.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)

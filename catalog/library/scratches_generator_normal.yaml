@@ -61,3 +61,9 @@ params:
      doc: "Which ends of every scratch fade out"}
   - {name: fade_length, type: float, default: 0.2, min: 0, max: 1,
      doc: "Fraction of the scratch length over which it fades"}
+versions:
+  - id: legacy_package
+    package: sbs://scratches_generator.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)

@@ -24,3 +24,11 @@ params:
      doc: "0 gives a hard, uniform shadow; 1 fades it with distance and softens its edges"}
   - {name: Samples, type: int, default: 8, min: 1, max: 16, hard_min: 1, hard_max: 64,
      doc: "Number of shifted copies: quality of the shadow's fade"}
+versions:
+  - id: designer_ids
+    package: sbs://shadows.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    params:
+      edges_softness: edge_softness

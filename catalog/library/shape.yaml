@@ -34,3 +34,13 @@ params:
      doc: "Rotation of the pattern in turns"}
   - {name: Rotation, type: bool, default: false,
      doc: "Adds a 45-degree rotation"}
+versions:
+  - id: legacy_package
+    package: sbs://shape.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      grondag/Hard-Science-Old@1217ff8e textures/procedural/stone.sbs (1.1.0.15151);
+      grondag/Hard-Science-Old@aba48e58
+      textures/procedural/scratch/PW_ConcreteWall001/PW_ConcreteWall001.sbs (format 1.1.0.15151, instance
+      parameters and outputs)
+    outputs: {Simple_Shape: output}

@@ -32,3 +32,9 @@ params:
   - {name: opacity, type: float, default: 0.5, min: 0, max: 1, doc: "Opacity of the shadow"}
   - {name: glow_color, type: float3, default: [0, 0, 0], min: 0, max: 1,
      doc: "Colour of the shadow (Designer's identifier is glow_color)"}
+versions:
+  - id: shared_package
+    package: sbs://shape_shadow.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

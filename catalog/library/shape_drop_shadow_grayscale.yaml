@@ -34,3 +34,9 @@ params:
   - {name: shadow_color, type: float3, default: [0, 0, 0], min: 0, max: 1, doc: "Colour of the shadow"}
   - {name: mask_color, type: float3, default: [1, 1, 1], min: 0, max: 1,
      doc: "Colour the gray mask is painted in"}
+versions:
+  - id: shared_package
+    package: sbs://shape_shadow.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

@@ -30,3 +30,9 @@ params:
      doc: "Makes the glow solid near the shape before it fades"}
   - {name: opacity, type: float, default: 1, min: 0, max: 1, doc: "Opacity of the glow"}
   - {name: glow_color, type: float3, default: [1, 1, 1], min: 0, max: 1, doc: "Colour of the glow"}
+versions:
+  - id: shared_package
+    package: sbs://shape_glow.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

@@ -33,3 +33,7 @@ params:
   - {name: glow_color, type: float3, default: [1, 1, 1], min: 0, max: 1, doc: "Colour of the glow"}
   - {name: mask_color, type: float3, default: [1, 1, 1], min: 0, max: 1,
      doc: "Colour the gray mask is painted in"}
+versions:
+  - id: shared_package
+    package: sbs://shape_glow.sbs
+    source: "corpus: grondag/Hard-Science-Old@1217ff8e textures/procedural/Basalt_multi.sbs"

@@ -26,3 +26,12 @@ params:
      doc: "Colour the mask is painted in"}
   - {name: pre_multiply_output, type: bool, default: false,
      doc: "Premultiply the output colour by its alpha"}
+versions:
+  - id: designer_ids
+    package: sbs://shape_stroke.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    params:
+      Opacity: opacity
+      premult_output: pre_multiply_output

@@ -24,3 +24,10 @@ params:
      doc: "How the warped copies combine: blur averages, max keeps the brightest, min the darkest"}
   - {name: Intensity, type: float, default: 10, min: 0, max: 16,
      doc: "Total smear length along the slopes (atomic Warp units); negative goes down the slope"}
+versions:
+  - id: shared_package
+    package: sbs://slope_blur.sbs
+    source: >-
+      grondag/Hard-Science-Old@aba48e58
+      textures/procedural/scratch/PW_ConcreteWall001/PW_ConcreteWall001.sbs (format 1.1.0.15151, instance
+      parameters and outputs)

@@ -135,3 +135,29 @@ params:
      doc: "How overlapping patterns combine: add, max, or signed add around the background (add_sub)"}
   - {name: global_opacity, type: float, default: 1, min: 0, max: 1,
      doc: "Opacity of every pattern"}
+versions:
+  - id: legacy_package
+    package: sbs://splatter_circular.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs); code index file 77910735847 (test matrix listing legacy Splatter Circular parameter ids)
+    inputs: {Source: pattern_input_1}
+    params:
+      Number: pattern_amount
+      Radius: radius
+      Radius_Random: radius_random
+      Pattern: pattern
+      Pattern_Specific: pattern_specific
+      PatternSize: pattern_size
+      PatternSize_Random: {to: pattern_size_random, splat: true}
+      Rotation: pattern_rotation
+      Rotation_Random: pattern_rotation_random
+      CenterOrientation: center_orientation
+      RandomMask: random_mask
+      Luminance_Random: luminance_random
+      BlendingMode: {to: blending_mode, enum: {0: add, 1: max}}
+      Position_Random:
+        type: float
+        default: 0
+        ignored: "random move of each pattern; no equivalent in the current ring layout"

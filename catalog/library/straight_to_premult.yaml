@@ -11,3 +11,9 @@ inputs:
   - {name: input, type: color, primary: true, doc: "Straight-alpha color image"}
 outputs:
   - {name: output, type: color, doc: "Premultiplied image"}
+versions:
+  - id: shared_package
+    package: sbs://pre_multiply_straight.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

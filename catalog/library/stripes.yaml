@@ -27,3 +27,10 @@ params:
      doc: "Stripe position in its period: starting at the period edge, or centred"}
   - {name: Filtering, type: bool, default: true,
      doc: "Antialiases hard stripe edges over one pixel"}
+versions:
+  - id: pattern_package
+    package: sbs://pattern_stripes.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

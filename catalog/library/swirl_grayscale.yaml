@@ -20,3 +20,9 @@ params:
      doc: "Moves the swirl centre from the image centre (UV)"}
   - {name: matrix22, type: float4, default: [2, 0, 0, 2], min: -16, max: 16,
      doc: "Space of the swirl (column-major 2x2): 2 0 0 2 makes a disc of radius 0.25; non-uniform values make it elliptic"}
+versions:
+  - id: shared_package
+    package: sbs://swirl.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)

@@ -128,3 +128,58 @@ params:
      doc: "Opacity of every tile"}
   - {name: reverse_rendering_order, type: bool, default: false,
      doc: "Draws the tiles in reverse order (no effect with the order-independent blends implemented here)"}
+versions:
+  - id: legacy_package
+    package: sbs://tile_generator.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 74228437144 (reimplementation of the legacy Tile Generator: ids, ranges, defaults);
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs); code index file 72987162931 (MCP guide: tile_generator Nb_X, Pattern_Type 1 image, 2
+      square, 9 brick)
+    outputs: {TileGenerator: output}
+    inputs: {Source: pattern_input_1}
+    params:
+      Nb_X: x_amount
+      Nb_Y: y_amount
+      Pattern_Type: pattern
+      Pattern_Specific: pattern_specific
+      Middle_Size: middle_size
+      Interstice: interstice
+      Scale: scale
+      ScaleVariation: scale_random
+      ScaleVariation_Seed: scale_random_seed
+      LuminanceByScaleVariation: luminance_by_scale
+      LuminanceByNumber: luminance_by_number
+      Offset: position_offset
+      Offset_Random: position_offset_random
+      Offset_Random_Seed: offset_random_seed
+      Vertical_Offset: vertical_offset
+      Global_Offset: global_offset
+      Position_Random: position_random
+      Free_Rotation: {to: rotation, scale: 0.0027777778}
+      Free_Rotation_Random: {to: rotation_random, scale: 0.0027777778}
+      Fixed_Rotation: {to: pattern_rotation, enum: {0: deg0, 1: deg90, 2: deg180, 3: deg270}}
+      Fixed_Rotation_Random: pattern_rotation_random
+      QuincunxFlip: pattern_quincunx_flip
+      CheckerMask: checker_mask
+      HorizontalMask: horizontal_mask
+      VerticalMask: vertical_mask
+      RandomMask: random_mask
+      InvertMask: invert_mask
+      BackgroundColor: background_color
+      GlobalOpacity: global_opacity
+      Luminance_Variation-Contrast:
+        type: float2
+        default: [0, 0]
+        ignored: >-
+          x is the random luminance per tile (luminance_random), y a contrast with no equivalent; a float2
+          lane cannot be mapped to a float
+      BlendingMode: {to: blending_mode, enum: {0: add, 1: max, 2: add_sub}}
+  - id: designer_ids
+    package: sbs://pattern_tile_generator.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    params:
+      scale_random_Seed: scale_random_seed

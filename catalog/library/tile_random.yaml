@@ -97,3 +97,26 @@ params:
      doc: "Fraction of rectangles hidden at random"}
   - {name: mask_invert, type: bool, default: false,
      doc: "Swaps the hidden and shown rectangles of the random mask"}
+versions:
+  - id: legacy_package
+    package: sbs://tile_random.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+  - id: designer_ids
+    package: sbs://pattern_tile_random.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids); code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs)
+    params:
+      interstice_amount: interstice
+      shape_scale: scale
+      shape_scale_random: scale_random
+      shape_rotation: rotation
+      shape_rotation_random: rotation_random
+      shape_rotation_constraint: rotation_constraint
+      position_offset: offset
+      position_offset_random: offset_random
+      position_random_constraints: position_random_constraint
+      pattern_color_parametrisation: color_parametrization
+      pattern_color_parametrisation_intensity: color_parametrization_intensity

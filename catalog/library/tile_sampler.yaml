@@ -138,3 +138,13 @@ params:
      doc: "Background luminance when no background input is connected"}
   - {name: reverse_rendering_order, type: bool, default: false,
      doc: "Draws the tiles from last to first (no effect with the order-independent grayscale blends)"}
+versions:
+  - id: pattern_package
+    package: sbs://pattern_tile_sampler.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+  - id: legacy_output
+    package: sbs://tile_sampler.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Output: output}

@@ -22,3 +22,8 @@ params:
      doc: "Horizontal stretch of the bottom row"}
   - {name: background_color, type: float, default: 0, min: 0, max: 1,
      doc: "Gray level where a narrowed row leaves the image uncovered"}
+versions:
+  - id: shared_package
+    package: sbs://trapezoid_transform.sbs
+    source: >-
+      code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library graphs)

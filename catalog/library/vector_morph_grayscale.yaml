@@ -17,3 +17,7 @@ outputs:
 params:
   - {name: amount, type: float, default: 1, min: 0, max: 1,
      doc: "Total advection length in UV per unit of field"}
+versions:
+  - id: shared_package
+    package: sbs://vector_morph.sbs
+    source: "corpus: i-yam-jeremy/sd-l-system@18d89068 L-System.sbs"

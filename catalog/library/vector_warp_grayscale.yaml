@@ -19,3 +19,9 @@ params:
      doc: "Convention of the vector map (OpenGL flips green)"}
   - {name: intensity, type: float, default: 1, min: 0, max: 1,
      doc: "Displacement per squared vector length, in UV"}
+versions:
+  - id: shared_package
+    package: sbs://vector_warp.sbs
+    source: >-
+      corpus: grondag/Hard-Science-Old@1217ff8e textures/procedural/Basalt_multi.sbs;
+      grondag/Hard-Science-Old@1217ff8e textures/procedural/fluid_vortex.sbs

@@ -20,3 +20,16 @@ params:
      doc: "Number of 2 x 2 weave units along each side"}
   - {name: Rotate_45_Degrees, type: bool, default: false,
      doc: "Turns the weave by 45 degrees (threads along the diagonals)"}
+versions:
+  - id: legacy_package
+    package: sbs://weave_1.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Weave: output}
+  - id: designer_ids
+    package: sbs://pattern_weave_1.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    params:
+      rotate_45_degrees: Rotate_45_Degrees

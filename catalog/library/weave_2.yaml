@@ -22,3 +22,17 @@ params:
      doc: "Random shift and flattening of each stitch, in percent"}
   - {name: Rotate_45_Degrees, type: bool, default: false,
      doc: "Turns the weave by 45 degrees (threads along the diagonals)"}
+versions:
+  - id: legacy_package
+    package: sbs://weave_2.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names)
+    outputs: {Weave_2: output}
+  - id: designer_ids
+    package: sbs://pattern_weave_2.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids); code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs)
+    params:
+      rotate_45_degrees: Rotate_45_Degrees

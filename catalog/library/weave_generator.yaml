@@ -25,3 +25,18 @@ params:
      doc: "Number of parallel stitches per block"}
   - {name: gap, type: float2, default: [0.1, 0.1], min: 0, max: 1,
      doc: "Empty part of each stitch slot along X and Y (fractions)"}
+versions:
+  - id: designer_ids
+    package: sbs://weave_generator.sbs
+    source: >-
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids); code index file 72639237868 (MaterialCraft sbs_adapters.rs: adapters for old and new library
+      graphs)
+    outputs: {Height: output}
+  - id: pattern_package
+    package: sbs://pattern_weave_generator.sbs
+    source: >-
+      code index file 16783489330 (Adobe-marked SBS loader: legacy_generator_map, legacy output names);
+      code index file 79793595384 (JSON dump of the current Designer library: packages, ports, parameter
+      ids)
+    outputs: {Height: output}

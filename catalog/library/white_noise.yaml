@@ -12,3 +12,10 @@ note: >-
   not implemented [uncertain identifiers].
 outputs:
   - {name: output, type: gray, doc: "The noise", aliases: [White_Noise]}
+versions:
+  - id: legacy_package
+    package: sbs://white_noise.sbs
+    source: >-
+      grondag/Hard-Science-Old@1217ff8e textures/procedural/Basalt_multi.sbs;
+      mit-gfx/diffmat-legacy@6868c064 diffmat/sbs/japanese_temple_parquet.sbs (dependency)
+    outputs: {White_Noise: output}

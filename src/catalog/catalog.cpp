@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "catalog/catalog_data.h"
 
@@ -100,6 +101,61 @@ const PortDef* NodeDef::primary_input() const {
   for (const auto& p : inputs)
     if (p.primary) return &p;
   return inputs.empty() ? nullptr : &inputs.front();
+}
+
+const NodeVersion* NodeDef::find_version(std::string_view id) const {
+  for (const auto& v : versions)
+    if (v.id == id) return &v;
+  return nullptr;
+}
+
+const ParamMapping* NodeVersion::from_file(std::string_view file_name) const {
+  for (const auto& m : params)
+    if (m.file_name == file_name) return &m;
+  return nullptr;
+}
+
+const ParamMapping* NodeVersion::to_current(std::string_view name) const {
+  for (const auto& m : params)
+    if (!m.to.empty() && m.to == name) return &m;
+  return nullptr;
+}
+
+namespace {
+// Is `current` reached through a rename of `names` (then its own name is not the file's)?
+bool renamed_to(const std::map<std::string, std::string>& names, std::string_view current) {
+  for (const auto& [from, to] : names)
+    if (to == current && from != current) return true;
+  return false;
+}
+}  // namespace
+
+std::optional<std::string> NodeVersion::output_from_file(std::string_view file_name,
+                                                         const NodeDef& def) const {
+  if (auto it = outputs.find(std::string(file_name)); it != outputs.end()) return it->second;
+  if (!exclusive && !renamed_to(outputs, file_name))
+    if (const PortDef* p = def.find_output_or_alias(file_name)) return p->name;
+  return std::nullopt;
+}
+
+std::string NodeVersion::output_to_file(std::string_view current) const {
+  for (const auto& [from, to] : outputs)
+    if (to == current) return from;
+  return std::string(current);
+}
+
+std::optional<std::string> NodeVersion::input_from_file(std::string_view file_slot,
+                                                        const NodeDef& def) const {
+  if (auto it = inputs.find(std::string(file_slot)); it != inputs.end()) return it->second;
+  if (!exclusive && !renamed_to(inputs, file_slot))
+    if (const PortDef* p = def.find_input_or_alias(file_slot)) return p->name;
+  return std::nullopt;
+}
+
+std::string NodeVersion::input_to_file(std::string_view current) const {
+  for (const auto& [from, to] : inputs)
+    if (to == current) return from;
+  return std::string(current);
 }
 
 const NodeDef* Catalog::find(std::string_view name) const {
@@ -406,7 +462,143 @@ struct Loader {
       for (const auto& a : in.aliases)
         if (d.find_input(a))
           error("inputs." + in.name + ".aliases", "alias '" + a + "' is also an input name", y);
+    if (y["versions"]) parse_versions(y["versions"], d);
     return d;
+  }
+
+  // The `versions:` block of docs/catalog_versions.md; every rule there is checked here.
+  void parse_versions(const YAML::Node& list, NodeDef& d) {
+    if (!list.IsSequence()) {
+      error("versions", "versions must be a list", list);
+      return;
+    }
+    if (d.kind != NodeKind::Library) error("versions", "only library nodes have versions", list);
+    for (const auto& y : list) {
+      NodeVersion v;
+      v.id = y["id"] ? y["id"].as<std::string>() : "";
+      const std::string field = "versions." + (v.id.empty() ? std::string("?") : v.id);
+      if (v.id.empty()) error("versions", "a version needs an id", y);
+      if (d.find_version(v.id)) error(field, "version id '" + v.id + "' is used twice", y);
+      v.package = y["package"] ? y["package"].as<std::string>() : "";
+      if (v.package.rfind("sbs://", 0) != 0)
+        error(field + ".package", "a version's package is an sbs:// path", y);
+      v.graph = y["graph"] ? y["graph"].as<std::string>() : d.sbs_graph;
+      if (y["source"]) v.source = y["source"].as<std::string>();
+      if (v.source.empty()) error(field + ".source", "every version names its source", y);
+      if (y["exclusive"]) v.exclusive = y["exclusive"].as<bool>();
+      auto names = [&](const char* key, std::map<std::string, std::string>& out, bool outputs) {
+        auto m = y[key];
+        if (!m) return;
+        if (!m.IsMap()) {
+          error(field + "." + key, std::string(key) + " must map file names to current names", m);
+          return;
+        }
+        std::set<std::string> targets;
+        for (const auto& kv : m) {
+          const std::string from = kv.first.as<std::string>();
+          const std::string to = kv.second.IsNull() ? "" : kv.second.as<std::string>();
+          if (to.empty() && !outputs)
+            error(field + "." + key + "." + from, "an input needs a current name", m);
+          if (!to.empty() && !(outputs ? d.find_output(to) : d.find_input(to)))
+            error(field + "." + key + "." + from,
+                  "'" + to + "' is not " + (outputs ? "an output" : "an input") + " of " + d.name,
+                  m);
+          if (!to.empty() && !targets.insert(to).second)
+            error(field + "." + key + "." + from, "'" + to + "' is reached by two names", m);
+          out[from] = to;
+        }
+      };
+      names("outputs", v.outputs, true);
+      names("inputs", v.inputs, false);
+      std::set<std::string> targets;
+      if (auto ps = y["params"]) {
+        for (const auto& kv : ps) {
+          ParamMapping m;
+          m.file_name = kv.first.as<std::string>();
+          const std::string pf = field + ".params." + m.file_name;
+          const YAML::Node& e = kv.second;
+          if (e.IsScalar()) {
+            m.to = e.as<std::string>();
+          } else if (e.IsMap()) {
+            if (e["to"]) m.to = e["to"].as<std::string>();
+            if (e["scale"]) m.scale = e["scale"].as<double>();
+            if (e["offset"]) m.offset = e["offset"].as<double>();
+            if (e["splat"]) m.splat = e["splat"].as<bool>();
+            if (e["component"]) m.component = e["component"].as<int>();
+            if (e["ignored"]) m.ignored = e["ignored"].as<std::string>();
+            if (e["enum"]) {
+              if (!e["enum"].IsMap()) error(pf + ".enum", "enum maps file values to labels", e);
+              for (const auto& ev : e["enum"])
+                m.enum_map[ev.first.as<int>()] = ev.second.as<std::string>();
+            }
+            if (e["type"]) {
+              auto t = parse_type_name(e["type"].as<std::string>());
+              if (!t)
+                error(pf + ".type", "unknown type '" + e["type"].as<std::string>() + "'", e);
+              else
+                m.type = *t;
+            }
+          } else {
+            error(pf, "a parameter maps to a current name or to a map", e);
+            continue;
+          }
+          const ParamDef* cur = m.to.empty() ? nullptr : d.find_param(m.to);
+          if (m.to.empty() && m.ignored.empty())
+            error(pf, "a parameter needs `to` or `ignored` (why it has no effect)", e);
+          if (!m.to.empty() && !cur) error(pf, "'" + m.to + "' is not a parameter of " + d.name, e);
+          if (!m.to.empty() && !targets.insert(m.to).second)
+            error(pf, "'" + m.to + "' is reached by two names", e);
+          if (m.scale == 0) error(pf + ".scale", "scale must not be 0 (the writer inverts it)", e);
+          if (cur && !m.enum_map.empty()) {
+            if (!cur->is_enum()) error(pf + ".enum", "'" + m.to + "' is not an enum", e);
+            for (const auto& [fv, label] : m.enum_map)
+              if (cur->is_enum() && !cur->enum_value(label))
+                error(pf + ".enum", "'" + label + "' is not a label of '" + m.to + "'", e);
+          }
+          if (cur && m.splat && component_count(cur->type) < 2)
+            error(pf + ".splat", "splat needs a vector parameter", e);
+          if (cur && m.component >= 0) {
+            if (component_count(cur->type) != 1)
+              error(pf + ".component", "component feeds a one-component parameter", e);
+            if (!e["type"] || m.component >= component_count(m.type))
+              error(pf + ".type", "component needs the file's vector type", e);
+          }
+          if (m.kept()) {
+            if (!e["type"] && m.to.empty())
+              error(pf + ".type", "a kept parameter gives its type", e);
+            ParamDef shape;
+            shape.type = m.type;
+            if (e["default"]) {
+              if (auto dv = parse_value(e["default"], m.type, shape, pf + ".default"))
+                m.default_value = *dv;
+            } else {
+              m.default_value = zero_value(m.type);
+            }
+            if (d.find_param(m.file_name) && m.to != m.file_name)
+              error(pf, "a kept parameter must not be named like a current one", e);
+          }
+          v.params.push_back(std::move(m));
+        }
+      }
+      if (auto ds = y["defaults"]) {
+        for (const auto& kv : ds) {
+          const std::string name = kv.first.as<std::string>();
+          const ParamDef* cur = d.find_param(name);
+          if (!cur) {
+            error(field + ".defaults." + name, "'" + name + "' is not a parameter of " + d.name,
+                  ds);
+            continue;
+          }
+          if (auto dv = parse_value(kv.second, cur->type, *cur, field + ".defaults." + name))
+            v.defaults[name] = *dv;
+        }
+      }
+      const bool renames = !v.outputs.empty() || !v.inputs.empty() || !v.params.empty() ||
+                           !v.defaults.empty() || v.exclusive;
+      if (v.package == d.sbs_package && v.graph == d.sbs_graph && !renames)
+        error(field, "a version with the entry's own package and graph must change some name", y);
+      d.versions.push_back(std::move(v));
+    }
   }
 };
 

@@ -71,6 +71,53 @@ struct ParamDef {
   const std::string* enum_label(int v) const;
 };
 
+struct NodeDef;
+
+// How one parameter of an older form of a library graph maps to the current entry
+// (docs/catalog_versions.md).
+struct ParamMapping {
+  std::string file_name;  // identifier in files of that form
+  std::string to;         // current parameter; empty: kept under file_name (`ignored`)
+  std::map<int, std::string> enum_map;  // file's stored value -> current label (empty: same)
+  double scale = 1, offset = 0;         // current = file * scale + offset, per component
+  bool splat = false;                   // a scalar in the file, every component now
+  int component = -1;  // the current parameter takes this lane of the file's vector; the file's
+                       // value is kept under file_name for the other lanes
+  // Kept parameters (ignored, or the carrier of `component`): type and default in the file.
+  ValueType type = ValueType::Float;
+  Value default_value = 0.f;
+  std::string ignored;  // why it has no effect here (ignored parameters)
+
+  bool kept() const { return to.empty() || component >= 0; }
+  bool identity() const {
+    return enum_map.empty() && scale == 1 && offset == 0 && !splat && component < 0;
+  }
+};
+
+// An older form of a library graph that the entry answers to: another package or graph
+// identifier, other output, input and parameter names, other enum values and units.
+struct NodeVersion {
+  std::string id;          // recorded on the nodes read in this form (Node::version)
+  std::string package;     // dependency path of instances in this form
+  std::string graph;       // graph identifier in that package
+  std::string source;      // where the facts come from
+  bool exclusive = false;  // only the listed names exist (current names do not pass through)
+  std::map<std::string, std::string> outputs;  // file name -> current; "" = not implemented
+  std::map<std::string, std::string> inputs;   // file slot -> current
+  std::vector<ParamMapping> params;
+  std::map<std::string, Value> defaults;  // current names and units
+
+  const ParamMapping* from_file(std::string_view file_name) const;
+  // The mapping whose current parameter is `name` (not kept-only ones), or null.
+  const ParamMapping* to_current(std::string_view name) const;
+  // Current output/input name of a file name, and back; nullopt when the form has no such
+  // name (pass-through names of a non-exclusive form are returned unchanged when `def` has them).
+  std::optional<std::string> output_from_file(std::string_view file_name, const NodeDef& def) const;
+  std::string output_to_file(std::string_view current) const;
+  std::optional<std::string> input_from_file(std::string_view file_slot, const NodeDef& def) const;
+  std::string input_to_file(std::string_view current) const;
+};
+
 struct NodeDef {
   std::string name;  // catalog name used in CompactSBS (`blend`, `perlin_noise`)
   NodeKind kind = NodeKind::Atomic;
@@ -92,6 +139,9 @@ struct NodeDef {
   // Custom interfaces only: why nodes of this type cannot execute (an instance whose package
   // could not be found, an interface that fits no catalog version); the engine reports it.
   std::string unavailable;
+  // Older forms of a library graph (docs/catalog_versions.md).
+  std::vector<NodeVersion> versions;
+  const NodeVersion* find_version(std::string_view id) const;
 
   const ParamDef* find_param(std::string_view name) const;
   const PortDef* find_input(std::string_view name) const;

@@ -175,6 +175,12 @@ const std::vector<CliOption>& build_table() {
        "print the catalog as JSON",
        {"catalog"},
        [](CliOptions& o, const std::string&) { o.json = true; }},
+      {{"--versions"},
+       "",
+       "print the older forms (package names, interfaces) each library node answers to, as "
+       "Markdown (docs/library_versions.md)",
+       {"catalog"},
+       [](CliOptions& o, const std::string&) { o.versions = true; }},
       {{"--contact-sheet"},
        "DIR",
        "render every library and atomic node at its defaults: DIR/contact_sheet.md and one PNG "

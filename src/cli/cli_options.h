@@ -44,6 +44,7 @@ struct CliOptions {
 
   // catalog
   bool json = false;
+  bool versions = false;  // --versions
   std::string contact_sheet;  // --contact-sheet DIR
 
   // diff

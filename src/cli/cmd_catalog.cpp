@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "catalog/catalog.h"
+#include "catalog/catalog_versions.h"
 #include "cli/cli.h"
 #include "core/file_util.h"
 #include "viz/contact_sheet.h"
@@ -29,6 +30,11 @@ int run_catalog(const CliOptions& o) {
       write_file_atomic(std::filesystem::path(o.contact_sheet) / f.name, f.bytes);
     std::printf("wrote %s/contact_sheet.md and %zu images\n", o.contact_sheet.c_str(),
                 files.size() - 1);
+    return kExitOk;
+  }
+  if (o.versions) {
+    const std::string md = versions_markdown(cat);
+    std::fwrite(md.data(), 1, md.size(), stdout);
     return kExitOk;
   }
   if (o.json) {
@@ -58,7 +64,7 @@ Subcommand make_catalog() {
   Subcommand c;
   c.name = "catalog";
   c.summary = "list the node types (name, kind, label, ports, doc), or their JSON";
-  c.usage = "[--json] [--contact-sheet DIR]";
+  c.usage = "[--json] [--versions] [--contact-sheet DIR]";
   c.example = "multimat catalog --json > catalog.json";
   c.run = run_catalog;
   return c;

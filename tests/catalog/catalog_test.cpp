@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
+#include "catalog/catalog_versions.h"
 #include "engine/node_registry.h"
 
 namespace mm {
@@ -62,6 +65,17 @@ TEST(Catalog, CollectsAllErrors) {
 
 TEST(Catalog, MalformedYamlIsAnError) {
   EXPECT_THROW(Catalog::from_yaml({{"x.yaml", "name: [unclosed"}}), UserError);
+}
+
+// docs/library_versions.md is generated from the catalog: it must be current.
+TEST(Catalog, LibraryVersionsPageIsCurrent) {
+  const std::string path = std::string(MM_SOURCE_DIR) + "/docs/library_versions.md";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), versions_markdown(Catalog::builtin()))
+      << "regenerate it: build/release/multimat catalog --versions > docs/library_versions.md";
 }
 
 }  // namespace
