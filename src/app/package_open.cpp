@@ -187,6 +187,18 @@ RunnableGraph runnable_graph(const OpenedPackage& pkg, size_t index, int max_nod
   }
   out.graph = std::move(r.graph);
   out.functions = set.functions_with_dependencies(*pp, uids);
+  for (const PrepLibraryCopy& c : r.library_copies) {
+    Diagnostic d;
+    d.severity = Severity::Warning;
+    d.file = pkg.file.string();
+    d.graph = g.name;
+    d.node = c.node;
+    d.message = "dependency '" + c.dependency +
+                "' not found; its graph is a copy of a library "
+                "graph, rendered with the library's " +
+                c.form;
+    out.diagnostics.push_back(std::move(d));
+  }
   for (const PrepLeftInstance& l : r.left) {
     Diagnostic d;
     d.severity = Severity::Warning;

@@ -129,9 +129,9 @@ bool parse_real(std::string_view s, F& out) {
 }
 
 // What one node definition may say.
-constexpr const char* kNodeKeys[] = {"id",         "type",           "interface", "usage",
-                                     "identifier", "values",         "in",        "params",
-                                     "fxmap",      "fxmap_detached", "comment"};
+constexpr const char* kNodeKeys[] = {"id",     "type",       "version",        "interface",
+                                     "usage",  "identifier", "values",         "in",
+                                     "params", "fxmap",      "fxmap_detached", "comment"};
 
 struct GraphCtx {
   std::map<std::string, const NodeDef*> defined;  // id -> definition of the nodes read so far
@@ -668,6 +668,18 @@ class Reader {
     }
     const NodeDef* def = n.custom_def ? n.custom_def.get() : cat_.find(n.type);
     if (!def) fail(get("type"), "type", "unknown node type '" + n.type + "'");
+    const NodeVersion* version = nullptr;
+    if (YAML::Node v = get("version"); v.IsDefined()) {
+      n.version = str(v, "version");
+      version = n.custom_def ? nullptr : def->find_version(n.version);
+      if (!version) {
+        std::string known;
+        for (const auto& fv : def->versions) known += (known.empty() ? "" : ", ") + fv.id;
+        fail(v, "version",
+             "node type '" + n.type + "' has no older form '" + n.version + "'" +
+                 (known.empty() ? " (it has none)" : " (its forms: " + known + ")"));
+      }
+    }
 
     for (const char* h : {"usage", "identifier"}) {
       YAML::Node v = get(h);
@@ -699,6 +711,15 @@ class Reader {
     for (const auto& [name, v] : entries(get("params"), "params")) {
       std::string field = "params." + name;
       const ParamDef* pd = def->find_param(name);
+      ParamDef shape;
+      if (const ParamMapping* m = !pd && version ? version->from_file(name) : nullptr;
+          m && m->kept()) {
+        // A parameter of the node's older form with no current equivalent, kept as read.
+        shape.name = name;
+        shape.type = m->type;
+        shape.default_value = m->default_value;
+        pd = &shape;
+      }
       if (!pd) fail(v, field, "node type '" + n.type + "' has no parameter '" + name + "'");
       if (n.params.count(name)) fail(v, field, "'" + name + "' is given twice");
       n.params[name] = param(v, *pd, field);

@@ -314,14 +314,32 @@ class Writer {
     if (n.custom_def && n.custom_def->name != n.type)
       fail(n.id, "interface", "custom interface name differs from the node type");
     std::vector<std::string> parts{"id: " + quote(n.id), "type: " + quote(n.type)};
+    // The older form of a library graph the node was read in (its .sbs is written in it).
+    const NodeVersion* version = nullptr;
+    if (!n.version.empty()) {
+      version = n.custom_def ? nullptr : def->find_version(n.version);
+      if (!version)
+        fail(n.id, "version", "node type '" + n.type + "' has no older form '" + n.version + "'");
+      parts.push_back("version: " + quote(n.version));
+    }
     if (n.custom_def && declare) parts.push_back("interface: " + interface_text(*def, n.id));
     if (!n.custom_def && to_catalog) parts.push_back("interface: catalog");
     for (const auto& [slot, c] : n.inputs)
       if (!def->find_input(slot) && !is_value_slot(slot))
         fail(n.id, "in." + slot, "node type '" + n.type + "' has no input '" + slot + "'");
-    for (const auto& [name, p] : n.params)
-      if (!def->find_param(name))
+    // Parameters of the older form with no current equivalent, kept as read.
+    std::vector<std::string> kept;
+    for (const auto& [name, p] : n.params) {
+      if (def->find_param(name)) continue;
+      const ParamMapping* m = version ? version->from_file(name) : nullptr;
+      if (!m || !m->kept())
         fail(n.id, "params." + name, "node type '" + n.type + "' has no parameter '" + name + "'");
+      ParamDef shape;
+      shape.name = name;
+      shape.type = m->type;
+      shape.default_value = m->default_value;
+      kept.push_back(quote(name) + ": " + param_text(p, shape, n.id, "params." + name));
+    }
     // Output nodes: usage and identifier up front, where a reader looks first.
     const bool hoist = def->kind == NodeKind::Output;
     std::vector<std::string> ps;
@@ -341,6 +359,7 @@ class Writer {
       else
         ps.push_back(quote(pd.name) + ": " + text);
     }
+    ps.insert(ps.end(), kept.begin(), kept.end());
     if (!usage.empty()) parts.push_back(usage);
     if (!identifier.empty()) parts.push_back(identifier);
     std::vector<std::string> ins;

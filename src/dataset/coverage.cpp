@@ -389,6 +389,7 @@ CoverageReport run_coverage(const CoverageOptions& opts) {
       report.dropped.push_back(r);
       continue;
     }
+    if (pp->package->graphs.empty()) report.without_graphs.push_back(f.shown);
     for (const Graph& g : pp->package->graphs) {
       ++report.graphs;
       count_missing(g, cat, report.missing_types);
@@ -534,9 +535,11 @@ void reason_table(std::ostringstream& s, const std::vector<CoverageRow>& rows) {
 void file_table(std::ostringstream& s, const CoverageReport& r) {
   struct PerFile {
     int graphs = 0, rendered = 0, outputs = 0, written = 0;
+    std::map<std::string, int> by_reason;  // graphs not rendering completely, by first reason
     std::vector<std::string> reasons;
   };
   std::map<std::string, PerFile> files;
+  std::set<std::string> categories;
   for (const auto& row : r.raw) {
     PerFile& f = files[row.file];
     ++f.graphs;
@@ -544,12 +547,17 @@ void file_table(std::ostringstream& s, const CoverageReport& r) {
     f.written += row.outputs.executed;
     const bool all = row.outputs.total > 0 && row.outputs.executed == row.outputs.total;
     f.rendered += all;
-    if (!all)
+    if (!all) {
+      const std::string category = row.outputs.total == 0 ? "no output node" : row.category;
+      ++f.by_reason[category];
+      categories.insert(category);
       f.reasons.push_back(row.graph + ": " + (row.outputs.total == 0 ? "no output node; " : "") +
                           row.category + ": " + row.reason);
+    }
   }
   for (const auto& d : r.dropped)
     if (d.graph.empty()) files[d.file].reasons.push_back("unreadable: " + d.reason);
+  for (const auto& f : r.without_graphs) files[f].reasons.push_back("the file holds no graph");
   int n = 0, some = 0, total_graphs = 0, total_rendered = 0, total_written = 0;
   for (const auto& [name, f] : files) {
     ++n;
@@ -560,13 +568,22 @@ void file_table(std::ostringstream& s, const CoverageReport& r) {
   }
   s << n << " files: " << some << " write output maps (" << total_written << " output files); "
     << total_rendered << " of " << total_graphs << " graphs render every output.\n\n";
-  s << "| file | graphs | render every output | outputs written | why not |\n"
-       "|---|---:|---:|---:|---|\n";
+  // One column per first reason: how many of the file's graphs it stops.
+  s << "| file | graphs | render every output | outputs written |";
+  for (const auto& c : categories) s << " " << cell(c) << " |";
+  s << " why not |\n|---|---:|---:|---:|";
+  for (size_t k = 0; k < categories.size(); ++k) s << "---:|";
+  s << "---|\n";
   for (const auto& [name, f] : files) {
     std::string why;
     for (const auto& w : f.reasons) why += (why.empty() ? "" : "; ") + w;
     s << "| " << cell(name, 100) << " | " << f.graphs << " | " << f.rendered << " | " << f.written
-      << " / " << f.outputs << " | " << cell(why, 400) << " |\n";
+      << " / " << f.outputs << " |";
+    for (const auto& c : categories) {
+      auto it = f.by_reason.find(c);
+      s << " " << (it == f.by_reason.end() ? std::string() : std::to_string(it->second)) << " |";
+    }
+    s << " " << cell(why, 400) << " |\n";
   }
   s << "\n";
 }

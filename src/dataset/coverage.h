@@ -54,10 +54,11 @@ struct CoverageRow {
 
 struct CoverageReport {
   int files = 0;
-  int graphs = 0;                    // graphs read over all files
-  std::vector<CoverageRow> prepped;  // one per graph kept by prep
-  std::vector<CoverageRow> raw;      // one per graph read (when raw_graphs)
-  std::vector<CoverageRow> dropped;  // graphs prep dropped (category and reason of prep)
+  int graphs = 0;                           // graphs read over all files
+  std::vector<CoverageRow> prepped;         // one per graph kept by prep
+  std::vector<CoverageRow> raw;             // one per graph read (when raw_graphs)
+  std::vector<CoverageRow> dropped;         // graphs prep dropped (category and reason of prep)
+  std::vector<std::string> without_graphs;  // files read that hold no graph (functions only)
   // Node types without an implementation, by instances over every graph read: type -> (
   // instances, graphs).
   std::map<std::string, std::pair<int, int>> missing_types;

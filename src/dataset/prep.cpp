@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "catalog/catalog_versions.h"
 #include "compact/compact.h"
 #include "core/diagnostic.h"
 #include "core/file_util.h"
@@ -16,6 +17,7 @@
 #include "fn/fn_typecheck.h"
 #include "graph/validate.h"
 #include "sbs/sbs_reader.h"
+#include "sbs/sbs_versions.h"
 
 namespace mm {
 namespace fs = std::filesystem;
@@ -313,6 +315,116 @@ void inherit_instance_base_params(const Node& inst, const Graph& sub, const Cata
   }
 }
 
+// A node kept with a file's interface because its package is a local copy of one of
+// Substance's library graphs (`tile_generator_color LEGACY.sbs`) that cannot be found: the
+// catalog's implementation of that graph, in the first of its forms the node's interface fits
+// (current forms first, then the versions). The node becomes that catalog type, its parameters
+// converted, and references to its outputs in `g` renamed. False (nothing changed) when no
+// form fits.
+bool bind_to_library(Graph& g, size_t index, const Catalog& cat, std::string& form) {
+  Node& n = g.nodes[index];
+  const NodeDef& file = *n.custom_def;
+  struct Form {
+    const NodeDef* def;
+    const NodeVersion* version;
+  };
+  std::vector<Form> forms;
+  for (const auto& d : cat.nodes())
+    if (d->kind == NodeKind::Library && d->sbs_graph == file.sbs_graph)
+      forms.push_back({d.get(), nullptr});
+  for (const auto& d : cat.nodes())
+    for (const auto& v : d->versions)
+      if (v.graph == file.sbs_graph) forms.push_back({d.get(), &v});
+  std::set<std::string> common;
+  for (const auto& c : cat.common_params()) common.insert(c.name);
+  for (const Form& f : forms) {
+    const NodeDef& def = *f.def;
+    const NodeVersion* v = f.version;
+    Node m = n;
+    m.custom_def.reset();
+    m.type = def.name;
+    m.version = v ? v->id : "";
+    m.params.clear();
+    m.inputs.clear();
+    bool ok = true;
+    for (const auto& [name, p] : n.params) {
+      if (common.count(name)) {
+        m.params[name] = p;
+        continue;
+      }
+      const ParamMapping* pm = v ? v->from_file(name) : nullptr;
+      if (pm) {
+        if (pm->kept()) m.params[name] = p;
+        if (pm->to.empty()) continue;
+        const ParamDef* cur = def.find_param(pm->to);
+        Param q = p;
+        if (p.function) {
+          q.function = function_from_file(*pm, *cur, *p.function);
+          q.value = cur->default_value;
+          if (!q.function) ok = false;
+        } else if (auto cv = value_from_file(*pm, *cur, p.value)) {
+          q.value = *cv;
+        } else {
+          ok = false;
+        }
+        m.params[pm->to] = std::move(q);
+        continue;
+      }
+      const ParamDef* cur = v && v->exclusive ? nullptr : def.find_param_or_alias(name);
+      if (!cur) {
+        ok = false;
+        break;
+      }
+      Param q = p;
+      if (p.function) q.value = cur->default_value;
+      if (!p.function && type_of(q.value) != cur->type) {
+        auto cv = convert_value(q.value, cur->type);
+        if (!cv)
+          ok = false;
+        else
+          q.value = *cv;
+      }
+      m.params[cur->name] = std::move(q);
+    }
+    for (const auto& [slot, c] : n.inputs) {
+      if (is_value_slot(slot)) {
+        m.inputs[slot] = c;
+        continue;
+      }
+      auto cur = v ? v->input_from_file(slot, def)
+                   : (def.find_input_or_alias(slot)
+                          ? std::optional<std::string>(def.find_input_or_alias(slot)->name)
+                          : std::nullopt);
+      if (!cur)
+        ok = false;
+      else
+        m.inputs[*cur] = c;
+    }
+    std::map<std::string, std::string> out_names;  // file output -> current
+    for (const PortDef& o : file.outputs) {
+      auto cur = v ? v->output_from_file(o.name, def)
+                   : (def.find_output_or_alias(o.name)
+                          ? std::optional<std::string>(def.find_output_or_alias(o.name)->name)
+                          : std::nullopt);
+      if (!cur && def.outputs.size() == 1 && file.outputs.size() == 1) cur = def.outputs[0].name;
+      if (!cur || cur->empty()) {
+        ok = false;
+        break;
+      }
+      out_names[o.name] = def.outputs.size() == 1 ? "" : *cur;
+    }
+    if (!ok) continue;
+    for (Node& other : g.nodes)
+      for (auto& [slot, c] : other.inputs)
+        if (c.node == n.id)
+          if (auto it = out_names.find(c.output); it != out_names.end()) c.output = it->second;
+    form = def.name + (v ? " (form " + v->id + ")" : "");
+    n = std::move(m);
+    return true;
+  }
+  return false;
+}
+
 class Prep {
  public:
   Prep(const PrepLoader& loader, const PrepGraphOptions& opts, const PrepPackage& root)
@@ -323,6 +435,7 @@ class Prep {
 
   bool needs_functions = false;
   std::vector<PrepLeftInstance> left;
+  std::vector<PrepLibraryCopy> library_copies;
 
   // Inlines every local instance of `g` (a graph of `ctx`), recursively.
   void inline_all(const PrepPackage& ctx, Graph& g, int depth, std::vector<std::string>& stack) {
@@ -368,6 +481,14 @@ class Prep {
         const bool sbsar = d.sbs_package.ends_with(".sbsar");
         std::string err;
         sub_ctx = loader_ ? loader_(ctx, d.sbs_package, err) : nullptr;
+        if (!sub_ctx && opts_.keep_uninlinable) {
+          // A local copy of a library graph that is not there: the library has it.
+          std::string form;
+          if (bind_to_library(g, i, cat_, form)) {
+            library_copies.push_back({g.nodes[i].id, d.sbs_package, form});
+            return i + 1;
+          }
+        }
         if (!sub_ctx && sbsar)
           reject("dependency not inlinable",
                  "node " + inst.id + ": " +
@@ -781,6 +902,7 @@ PrepGraphResult inline_sub_graphs(const PrepPackage& pkg, const Graph& g, const 
     r.nodes_after = int(w.nodes.size());
     r.graph = std::move(w);
     r.left = std::move(prep.left);
+    r.library_copies = std::move(prep.library_copies);
     r.kept = true;
   } catch (const Reject& e) {
     r.category = e.category;

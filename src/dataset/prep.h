@@ -35,8 +35,18 @@ struct PrepGraphOptions {
   bool foreign_functions = false;
   // inline_sub_graphs only: an instance of the graph itself that cannot be inlined stays as it
   // is, with its reason in PrepGraphResult::left and on its definition (NodeDef::unavailable),
-  // instead of rejecting the whole graph (render executes what does not depend on it).
+  // instead of rejecting the whole graph (render executes what does not depend on it); an
+  // instance of a missing local copy of a library graph whose interface fits one of the
+  // catalog's forms becomes that catalog node (PrepGraphResult::library_copies).
   bool keep_uninlinable = false;
+};
+
+// An instance of a missing local copy of a library graph, bound to the catalog's
+// implementation instead (PrepGraphOptions::keep_uninlinable).
+struct PrepLibraryCopy {
+  std::string node;
+  std::string dependency;  // the local package that was not found
+  std::string form;        // catalog type and form it was bound to
 };
 
 // An instance inline_sub_graphs left in the graph (PrepGraphOptions::keep_uninlinable).
@@ -52,10 +62,11 @@ struct PrepGraphResult {
   std::string reason;    // why it was dropped, with details (empty when kept)
   int nodes_before = 0;
   int nodes_after = 0;
-  std::vector<std::string> outputs;    // canonical usages kept, in node order
-  Graph graph;                         // the prepared graph when kept
-  bool needs_functions = false;        // uses the package's <function> graphs
-  std::vector<PrepLeftInstance> left;  // instances not inlined (keep_uninlinable)
+  std::vector<std::string> outputs;             // canonical usages kept, in node order
+  Graph graph;                                  // the prepared graph when kept
+  bool needs_functions = false;                 // uses the package's <function> graphs
+  std::vector<PrepLeftInstance> left;           // instances not inlined (keep_uninlinable)
+  std::vector<PrepLibraryCopy> library_copies;  // missing library copies bound to the catalog
 };
 
 // Prepares graph `g` of `pkg`. `loader` may be null when only `?himself` instances occur.

@@ -13,7 +13,7 @@ bool Param::operator==(const Param& o) const {
 
 bool Node::operator==(const Node& o) const {
   if (id != o.id || type != o.type || inputs != o.inputs || params != o.params ||
-      comment != o.comment || value_inputs != o.value_inputs)
+      comment != o.comment || value_inputs != o.value_inputs || version != o.version)
     return false;
   // Custom interfaces compare by what matters for the IR: ports and parameter ids/types.
   if (static_cast<bool>(custom_def) != static_cast<bool>(o.custom_def)) return false;

@@ -46,6 +46,9 @@ struct Node {
   // the same name connects a value output (value processor, value input...) to it; the node's
   // parameter functions read it as the variable "#name".
   std::map<std::string, ValueType> value_inputs;
+  // The older form of a library graph this node was read in (NodeDef::versions; empty: the
+  // current form). Parameters are in current names and units; the writer gives back the form's.
+  std::string version;
 
   bool operator==(const Node& o) const;
 };

@@ -153,9 +153,29 @@ struct Checker {
   }
 
   void check_params(const Node& n, const NodeDef& def) {
+    const NodeVersion* version = nullptr;
+    if (!n.version.empty() && !n.custom_def) {
+      version = def.find_version(n.version);
+      if (!version) {
+        std::string known;
+        for (const auto& v : def.versions) known += (known.empty() ? "" : ", ") + v.id;
+        err(n.id, "version",
+            "node type " + quote(n.type) + " has no older form " + quote(n.version) +
+                (known.empty() ? " (it has none)" : " (its forms: " + known + ")"));
+      }
+    }
     for (const auto& [name, p] : n.params) {
       const ParamDef* pd = def.find_param(name);
       std::string field = "params." + name;
+      // A parameter of the node's older form that has no current equivalent: kept as read.
+      if (const ParamMapping* m = version && !pd ? version->from_file(name) : nullptr;
+          m && m->kept()) {
+        if (!p.function && type_of(p.value) != m->type)
+          err(n.id, field,
+              "wrong value type " + std::string(type_name(type_of(p.value))) + " (form " +
+                  version->id + " keeps it as " + std::string(type_name(m->type)) + ")");
+        continue;
+      }
       if (!pd) {
         err(n.id, field, "node type " + quote(n.type) + " has no parameter " + quote(name));
         continue;

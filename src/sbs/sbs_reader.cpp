@@ -9,8 +9,10 @@
 #include <map>
 #include <set>
 
+#include "catalog/catalog_versions.h"
 #include "core/file_util.h"
 #include "fn/fn_canonical.h"
+#include "sbs/sbs_versions.h"
 
 namespace mm {
 
@@ -733,8 +735,13 @@ class Reader {
         std::string oname;
         if (def && def->outputs.size() > 1) {
           oname = bridge_name(cn, ouid);
-          if (!node.custom_def)
+          const NodeVersion* nv =
+              node.version.empty() || node.custom_def ? nullptr : def->find_version(node.version);
+          if (nv) {
+            if (auto cur = nv->output_from_file(oname, *def); cur && !cur->empty()) oname = *cur;
+          } else if (!node.custom_def) {
             if (const PortDef* od = def->find_output_or_alias(oname)) oname = od->name;
+          }
           if (oname.empty() && k < static_cast<int>(def->outputs.size()))
             oname = def->outputs[k].name;
         }
@@ -756,10 +763,19 @@ class Reader {
       for (auto conns : {node_els[i].child("connections"), node_els[i].child("connexions")})
         for (auto c : conns.children()) {
           std::string slot = child_v(c, "identifier");
-          // A former slot name (catalog input `aliases`) maps to the current one.
+          // A former slot name (catalog input `aliases`, or the node's form) maps to the
+          // current one.
           if (!node.custom_def)
-            if (const NodeDef* nd = node_def(node, cat_))
-              if (const PortDef* in = nd->find_input_or_alias(slot)) slot = in->name;
+            if (const NodeDef* nd = node_def(node, cat_)) {
+              const NodeVersion* nv =
+                  node.version.empty() ? nullptr : nd->find_version(node.version);
+              if (is_value_slot(slot)) {
+              } else if (nv) {
+                if (auto cur = nv->input_from_file(slot, *nd)) slot = *cur;
+              } else if (const PortDef* in = nd->find_input_or_alias(slot)) {
+                slot = in->name;
+              }
+            }
           std::string ref = child_v(c, "connRef");
           auto it = node_by_uid.find(ref);
           if (it == node_by_uid.end()) fail(node.id, slot, "connection to missing node uid " + ref);
@@ -808,24 +824,61 @@ class Reader {
     return {};
   }
 
-  // Does the file's interface of a node fit the catalog definition?
-  static bool fits(const NodeDef& def, pugi::xml_node cn, const std::vector<std::string>& out_names,
-                   pugi::xml_node impl) {
-    // Former names (catalog `aliases`) fit too: older packages bind to the current entry.
-    for (auto p : impl.child("parameters").children("parameter"))
-      if (!def.find_param_or_alias(child_v(p, "name"))) return false;
-    for (auto a : impl.child("paramsArrays").children("paramsArray"))
-      if (!def.find_param_or_alias(child_v(a, "name"))) return false;
+  // Does the file's interface of a node fit the catalog definition in form `v` (null: the
+  // current form, former names of `aliases` included)? Names the form lacks go to `unknown`.
+  static bool fits(const NodeDef& def, const NodeVersion* v, pugi::xml_node cn,
+                   const std::vector<std::string>& out_names, pugi::xml_node impl,
+                   std::vector<std::string>* unknown = nullptr) {
+    bool ok = true;
+    auto miss = [&](const std::string& what) {
+      ok = false;
+      if (unknown) unknown->push_back(what);
+    };
+    auto param_known = [&](const std::string& name, pugi::xml_node p) {
+      if (v) {
+        if (const ParamMapping* m = v->from_file(name)) {
+          if (!m->to.empty() && !m->identity() && p &&
+              std::strcmp(value_child(p.child("paramValue")).name(), "dynamicValue") == 0 &&
+              (m->component >= 0 || m->splat))
+            return false;  // a function of a vector lane or a splat: no function form
+          if (!m->enum_map.empty() && p &&
+              std::strcmp(value_child(p.child("paramValue")).name(), "dynamicValue") != 0) {
+            auto vc = value_child(p.child("paramValue"));
+            auto n = parse_int(vtext(vc));
+            if (!n || !m->enum_map.count(static_cast<int>(*n))) return false;
+          }
+          return true;
+        }
+        if (v->exclusive) return false;
+      }
+      return def.find_param_or_alias(name) != nullptr;
+    };
+    for (auto p : impl.child("parameters").children("parameter")) {
+      const std::string name = child_v(p, "name");
+      if (!param_known(name, p)) miss("parameter " + name);
+    }
+    for (auto a : impl.child("paramsArrays").children("paramsArray")) {
+      const std::string name = child_v(a, "name");
+      if (!param_known(name, {})) miss("parameter " + name);
+    }
     for (auto conns : {cn.child("connections"), cn.child("connexions")})
       for (auto c : conns.children()) {
         std::string slot = child_v(c, "identifier");
-        if (!is_value_slot(slot) && !def.find_input_or_alias(slot)) return false;
+        if (is_value_slot(slot)) continue;
+        bool known = v ? v->input_from_file(slot, def).has_value()
+                       : def.find_input_or_alias(slot) != nullptr;
+        if (!known) miss("input " + slot);
       }
-    if (out_names.size() > def.outputs.size()) return false;
+    if (out_names.size() > def.outputs.size())
+      miss("outputs (" + std::to_string(out_names.size()) + ")");
     if (def.outputs.size() > 1)
-      for (const auto& n : out_names)
-        if (!n.empty() && !def.find_output_or_alias(n)) return false;
-    return true;
+      for (const auto& n : out_names) {
+        if (n.empty()) continue;
+        bool known =
+            v ? v->output_from_file(n, def).has_value() : def.find_output_or_alias(n) != nullptr;
+        if (!known) miss("output " + n);
+      }
+    return ok;
   }
 
   // An input node of a connectable value parameter (the parameter itself is a GraphParam): a
@@ -1035,42 +1088,111 @@ class Reader {
     } else {
       fail(where, "compImplementation", "unknown implementation <" + kind + ">");
     }
-    if (def && def->kind == NodeKind::Library && !fits(*def, cn, out_names, impl)) {
-      // Another version of the graph (same identifier, another package or interface) may fit:
-      // entries of the instance's own package first.
-      const NodeDef* alt = nullptr;
-      for (int pass = 0; pass < 2 && !alt; ++pass)
-        for (const auto& n : cat_.nodes())
-          if (n.get() != def && n->kind == NodeKind::Library && n->sbs_graph == graph_path &&
-              (n->sbs_package == dep_path) == (pass == 0) && fits(*n, cn, out_names, impl)) {
-            alt = n.get();
-            break;
-          }
-      if (alt) def = alt;
-    }
-    if (def && !fits(*def, cn, out_names, impl)) {
+    const NodeVersion* version = nullptr;
+    std::string no_form;  // why no form of the catalog fits (set when one was looked for)
+    if (kind == "compInstance" && starts_with(dep_path, "sbs://")) {
+      // The forms this instance may be in: those of its own package first (the current form,
+      // then the versions in catalog order), then the current form of any entry of that graph.
+      struct Form {
+        const NodeDef* def;
+        const NodeVersion* version;
+      };
+      std::vector<Form> forms;
+      for (const auto& n : cat_.nodes()) {
+        if (n->kind != NodeKind::Library) continue;
+        if (n->sbs_graph == graph_path && n->sbs_package == dep_path)
+          forms.push_back({n.get(), nullptr});
+      }
+      for (const auto& n : cat_.nodes())
+        for (const auto& v : n->versions)
+          if (v.graph == graph_path && v.package == dep_path) forms.push_back({n.get(), &v});
+      for (const auto& n : cat_.nodes())
+        if (n->kind == NodeKind::Library && n->sbs_graph == graph_path &&
+            n->sbs_package != dep_path)
+          forms.push_back({n.get(), nullptr});
+      def = nullptr;
+      size_t best_missing = SIZE_MAX;
+      std::string best_name, best_list;
+      for (const Form& f : forms) {
+        std::vector<std::string> unknown;
+        if (fits(*f.def, f.version, cn, out_names, impl, &unknown)) {
+          def = f.def;
+          version = f.version;
+          break;
+        }
+        if (unknown.size() < best_missing) {
+          best_missing = unknown.size();
+          best_name = f.def->name + (f.version ? " (form " + f.version->id + ")" : "");
+          best_list.clear();
+          for (size_t k = 0; k < unknown.size() && k < 8; ++k)
+            best_list += (k ? ", " : "") + unknown[k];
+          if (unknown.size() > 8) best_list += ", ...";
+        }
+      }
+      if (!def && !forms.empty())
+        no_form = "its interface fits no form of catalog type " + best_name + " (" + best_list +
+                  " differ); the other forms known are listed by `multimat catalog --versions`";
+    } else if (def && !fits(*def, nullptr, cn, out_names, impl)) {
       note(where, "'" + custom_name + "' does not match catalog type '" + def->name +
                       "' (slots, outputs or parameters differ); kept with the file's interface");
       def = nullptr;
     }
+    if (!no_form.empty()) note(where, "'" + custom_name + "': " + no_form);
 
     for (auto p : impl.child("parameters").children("parameter")) {
       std::string name = child_v(p, "name");
-      const ParamDef* pd = def ? def->find_param_or_alias(name) : nullptr;
-      auto [pname, param] = read_parameter(p, pd, where);
-      if (pd) pname = pd->name;  // a former name maps to the current one
+      const ParamMapping* m = version ? version->from_file(name) : nullptr;
+      const ParamDef* pd = nullptr;
+      if (def && m && !m->to.empty())
+        pd = def->find_param(m->to);
+      else if (def && !m)
+        pd = def->find_param_or_alias(name);
+      auto [pname, param] = read_parameter(p, m ? nullptr : pd, where);
+      if (m) {
+        if (m->kept()) {
+          // Kept under the file's name (no effect here, or the other lanes of a split vector).
+          Param kept = param;
+          if (!kept.function && type_of(kept.value) != m->type)
+            if (auto cv = convert_value(kept.value, m->type)) kept.value = *cv;
+          node.params[name] = kept;
+        }
+        if (m->to.empty()) continue;
+        pname = m->to;
+        if (!param.function) {
+          auto cv = value_from_file(*m, *pd, param.value);
+          if (!cv) fail(where, name, "value has no equivalent in catalog type " + def->name);
+          param.value = *cv;
+        } else {
+          // The file's function, wrapped to compute the current units (the writer unwraps it).
+          auto wrapped = function_from_file(*m, *pd, *param.function);
+          if (!wrapped)
+            fail(where, name, "function has no equivalent in catalog type " + def->name);
+          param.function = std::move(wrapped);
+          param.value = pd->default_value;
+        }
+      } else if (pd) {
+        pname = pd->name;  // a former name maps to the current one
+      }
       if (node.params.count(pname))
         note(where, "parameter '" + pname + "' set twice; the last value is kept");
       node.params[pname] = std::move(param);
     }
     for (auto a : impl.child("paramsArrays").children("paramsArray")) {
       std::string name = child_v(a, "name");
-      if (const ParamDef* pd = def ? def->find_param_or_alias(name) : nullptr) name = pd->name;
+      const ParamMapping* m = version ? version->from_file(name) : nullptr;
+      if (m && !m->to.empty())
+        name = m->to;
+      else if (const ParamDef* pd = def && !m ? def->find_param_or_alias(name) : nullptr)
+        name = pd->name;
       Param param;
       param.value = read_params_array(a, where);
       if (!node.params.emplace(name, std::move(param)).second)
         fail(where, name, "parameter set twice");
     }
+    // The form's own defaults, where the file leaves a parameter unset.
+    if (version)
+      for (const auto& [name, value] : version->defaults)
+        if (!node.params.count(name)) node.params[name].value = value;
     if (auto pg = impl.child("paramsGraphs").child("paramsGraph"))
       node.fxmap = read_fxmap(pg, where);
     // Declared value inputs ("#name"); value connections of those slots feed the functions.
@@ -1087,10 +1209,12 @@ class Reader {
 
     if (def) {
       node.type = def->name;
+      if (version) node.version = version->id;
       return node;
     }
     // Keep the file's interface as a custom definition.
     auto cd = std::make_shared<NodeDef>();
+    cd->unavailable = no_form;
     cd->name = custom_name;
     cd->kind = custom_kind;
     cd->sbs_filter = filter;
@@ -1133,7 +1257,9 @@ class Reader {
     for (const auto& c : cat_.common_params()) cd->params.push_back(c);
     node.type = cd->name;
     node.custom_def = cd;
-    note(where, "type '" + custom_name + "' is not in the catalog; kept with the file's interface");
+    if (no_form.empty())
+      note(where,
+           "type '" + custom_name + "' is not in the catalog; kept with the file's interface");
     return node;
   }
 };

@@ -1,5 +1,8 @@
 #include "sbs/sbs_writer.h"
 
+#include "catalog/catalog_versions.h"
+#include "sbs/sbs_versions.h"
+
 #include <pugixml.hpp>
 
 #include <algorithm>
@@ -118,8 +121,10 @@ class Writer {
     }
     for (const auto& g : pkg.graphs)
       for (const auto& n : g.nodes)
-        if (const NodeDef* def = node_def(n, cat_); def && def->kind == NodeKind::Library)
-          dep_uid(def->sbs_package);
+        if (const NodeDef* def = node_def(n, cat_); def && def->kind == NodeKind::Library) {
+          const VersionedNode vn = in_version(g, n, *def);
+          dep_uid(vn.version ? vn.version->package : def->sbs_package);
+        }
 
     pugi::xml_node content;
     {
@@ -152,6 +157,7 @@ class Writer {
   const Catalog& cat_;
   std::set<std::string> common_names_;
   std::set<std::string> reserved_;
+  std::set<std::string> noted_versions_;  // graph/node of the notes already given
   uint32_t next_uid_ = 1500000000u;
   std::vector<std::pair<std::string, std::string>> deps_;  // path, uid
   std::string graph_;
@@ -257,6 +263,105 @@ class Writer {
         }
       }
     }
+  }
+
+  // A node in the older form it was read in: the form and its parameters in the file's names
+  // and units. No form (the current one) when the node has none, or when its values can no
+  // longer be written in it (then a note says so).
+  struct VersionedNode {
+    const NodeVersion* version = nullptr;
+    std::map<std::string, Param> params;
+  };
+  VersionedNode in_version(const Graph& g, const Node& n, const NodeDef& def) {
+    VersionedNode out;
+    if (n.version.empty() || n.custom_def) return out;
+    const NodeVersion* v = def.find_version(n.version);
+    auto current_form = [&](const std::string& why) {
+      if (opt_.notes && noted_versions_.insert(g.name + "/" + n.id).second) {
+        Diagnostic d;
+        d.severity = Severity::Note;
+        d.graph = g.name;
+        d.node = n.id;
+        d.field = "version";
+        d.message = why + "; written in the current form of " + def.name;
+        opt_.notes->push_back(std::move(d));
+      }
+      return VersionedNode{};
+    };
+    if (!v) return current_form("catalog type " + def.name + " has no form '" + n.version + "'");
+    for (const auto& [name, p] : n.params) {
+      const ParamMapping* m = v->to_current(name);
+      if (m && m->component >= 0) continue;  // written with its carrier, below
+      if (!m) {
+        if (v->from_file(name) || def.find_param(name) || !v->exclusive) {
+          // Kept file parameters (written below with their lane), and names the form shares.
+          if (const ParamMapping* k = v->from_file(name); k && k->component >= 0) continue;
+          out.params[name] = p;
+          continue;
+        }
+        return current_form("parameter '" + name + "' has no name in form " + v->id);
+      }
+      const ParamDef* cur = def.find_param(name);
+      MM_INTERNAL_ASSERT(cur);
+      if (auto it = v->defaults.find(name);
+          it != v->defaults.end() && !p.function && !p.inherit && p.value == it->second)
+        continue;  // the form's own default: unset in its files
+      Param fp = p;
+      if (p.function) {
+        auto file_fn = function_to_file(*m, *cur, *p.function);
+        if (!file_fn)
+          return current_form("parameter '" + name + "' is a function of its own; form " + v->id +
+                              " stores it in other units");
+        fp.function = std::move(file_fn);
+      } else {
+        auto fv = value_to_file(*m, *cur, p.value);
+        if (!fv)
+          return current_form("the value of parameter '" + name + "' has no equivalent in form " +
+                              v->id);
+        fp.value = *fv;
+      }
+      out.params[m->file_name] = std::move(fp);
+    }
+    // A vector of the file one lane of which is a current parameter: the kept vector with that
+    // lane set to the parameter's value.
+    for (const ParamMapping& m : v->params) {
+      if (m.component < 0) continue;
+      auto carrier = n.params.find(m.file_name);
+      auto target = n.params.find(m.to);
+      if (carrier == n.params.end() && target == n.params.end()) continue;
+      const ParamDef* cur = def.find_param(m.to);
+      MM_INTERNAL_ASSERT(cur);
+      if (target != n.params.end() && (target->second.function || target->second.inherit))
+        return current_form("parameter '" + m.to + "' is one lane of '" + m.file_name +
+                            "' in form " + v->id + " and cannot be a function there");
+      const Value& value = target == n.params.end() ? cur->default_value : target->second.value;
+      const Value& kept = carrier == n.params.end() ? m.default_value : carrier->second.value;
+      auto fv = value_to_file(m, *cur, value, &kept);
+      if (!fv)
+        return current_form("the value of parameter '" + m.to + "' has no equivalent in form " +
+                            v->id);
+      Param fp;
+      fp.value = *fv;
+      out.params[m.file_name] = std::move(fp);
+    }
+    // Unset parameters the form gives another default: written with the current default.
+    for (const auto& [name, value] : v->defaults) {
+      if (n.params.count(name)) continue;
+      const ParamDef* cur = def.find_param(name);
+      const ParamMapping* m = v->to_current(name);
+      MM_INTERNAL_ASSERT(cur);
+      Param fp;
+      fp.value = cur->default_value;
+      if (m) {
+        auto fv = value_to_file(*m, *cur, cur->default_value, &m->default_value);
+        if (!fv)
+          return current_form("the default of '" + name + "' has no equivalent in form " + v->id);
+        fp.value = *fv;
+      }
+      out.params[m ? m->file_name : name] = std::move(fp);
+    }
+    out.version = v;
+    return out;
   }
 
   void write_parameter(pugi::xml_node params, const std::string& name, const Param& p,
@@ -495,6 +600,9 @@ class Writer {
           add_v(co, "comptype", t == PortType::Gray ? "2" : "1");
         }
       }
+      // A node read in an older form of its library graph is written in that form.
+      const VersionedNode vn =
+          def.kind == NodeKind::Library ? in_version(g, n, def) : VersionedNode{};
       if (!n.inputs.empty()) {
         auto cs = cn.append_child("connections");
         for (const auto& [slot, c] : n.inputs) {
@@ -505,7 +613,8 @@ class Writer {
             fail(n.id, slot,
                  "connection to missing output '" + c.output + "' of node '" + c.node + "'");
           auto e = cs.append_child("connection");
-          add_v(e, "identifier", slot);
+          add_v(e, "identifier",
+                vn.version && !is_value_slot(slot) ? vn.version->input_to_file(slot) : slot);
           add_v(e, "connRef", node_uid[s]);
           add_v(e, "connRefOutput", out_uid[s][k]);
         }
@@ -571,11 +680,13 @@ class Writer {
         body = impl.append_child("compInstance");
         if (def.sbs_package.empty() || def.sbs_graph.empty())
           fail(n.id, "type", "library type '" + def.name + "' has no package or graph identity");
-        add_v(body, "path", "pkg:///" + def.sbs_graph + "?dependency=" + dep_uid(def.sbs_package));
+        add_v(body, "path",
+              "pkg:///" + (vn.version ? vn.version->graph : def.sbs_graph) +
+                  "?dependency=" + dep_uid(vn.version ? vn.version->package : def.sbs_package));
       }
       auto ps = body.append_child("parameters");
       pugi::xml_node arrays;
-      for (const auto& [name, p] : n.params) {
+      for (const auto& [name, p] : vn.version ? vn.params : n.params) {
         ValueType t = type_of(p.value);
         if (!p.function && (t == ValueType::Gradient || t == ValueType::Curve)) {
           if (!arrays) arrays = body.append_child("paramsArrays");
@@ -590,7 +701,8 @@ class Writer {
         for (size_t k = 0; k < out_uid[i].size(); ++k) {
           auto ob = obs.append_child("outputBridging");
           add_v(ob, "uid", out_uid[i][k]);
-          add_v(ob, "identifier", def.outputs[k].name);
+          add_v(ob, "identifier",
+                vn.version ? vn.version->output_to_file(def.outputs[k].name) : def.outputs[k].name);
         }
       }
       if (!n.value_inputs.empty()) {

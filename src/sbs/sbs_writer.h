@@ -16,6 +16,9 @@ inline constexpr const char* kSbsWriterFormatVersion = "1.1.0.202401";
 struct SbsWriteOptions {
   const Catalog* catalog = nullptr;  // null: Catalog::builtin()
   bool relayout = false;             // ignore the GUI positions of the IR
+  // Receives notes: nodes written in the current form of their library graph because their
+  // values no longer fit the older form they were read in.
+  Diagnostics* notes = nullptr;
 };
 
 // Throws UserError (naming graph, node and field) when the IR cannot be written: a connection

@@ -107,7 +107,11 @@ TEST(Coverage, CommandWritesThePage) {
             std::string::npos)
       << r.out;
   // The file table: what `render` writes.
-  EXPECT_NE(r.out.find("| Sandstone.sbs | 1 | 0 | 4 / 5 | Sandstone: missing node type: "),
+  EXPECT_NE(r.out.find("| file | graphs | render every output | outputs written | missing node "
+                       "type | why not |"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("| Sandstone.sbs | 1 | 0 | 4 / 5 | 1 | Sandstone: missing node type: "),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("| dependency not inlinable | 1 |"), std::string::npos) << r.out;
