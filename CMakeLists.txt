@@ -64,30 +64,58 @@ add_custom_command(
   DEPENDS ${MM_CATALOG_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_catalog.cmake
   COMMENT "Embedding the node catalog")
 
-file(GLOB_RECURSE MM_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(FILTER MM_LIB_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
-add_library(multimat_core STATIC ${MM_LIB_SOURCES} ${MM_CATALOG_CPP})
-target_include_directories(multimat_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(multimat_core PUBLIC MM_VERSION="${PROJECT_VERSION}"
-                           MM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(multimat_core PUBLIC yaml-cpp pugixml::pugixml nlohmann_json::nlohmann_json
-                      PNG::PNG ZLIB::ZLIB PkgConfig::OPENEXR PkgConfig::CAIRO Threads::Threads
-                      PkgConfig::HTTPLIB)
 # The standard headers most library sources include (docs/architecture.md, "Build").
 set(MM_PCH_STD_HEADERS <algorithm> <cmath> <cstdint> <cstdio> <cstring> <filesystem> <functional>
     <map> <memory> <optional> <set> <string> <string_view> <variant> <vector>)
+
+# One library per layer, bottom up (docs/architecture.md). Each links only the layers below it,
+# and a build-time check refuses any include of a folder it does not link.
+include(cmake/mm_layer.cmake)
+add_library(mm_core STATIC)
+mm_layer(mm_core DIRS core LINK Threads::Threads)
+target_compile_definitions(mm_core PUBLIC MM_VERSION="${PROJECT_VERSION}"
+                           MM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_library(mm_ir STATIC)
+mm_layer(mm_ir DIRS catalog graph DEPS mm_core SOURCES ${MM_CATALOG_CPP}
+         LINK yaml-cpp nlohmann_json::nlohmann_json)
 if(MM_PCH)
-  target_precompile_headers(multimat_core PRIVATE ${MM_PCH_STD_HEADERS})
   set_source_files_properties(${MM_CATALOG_CPP} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
+add_library(mm_fn STATIC)
+mm_layer(mm_fn DIRS fn DEPS mm_ir)
+# Image files, safe paths, fonts and SVG rasterising: only core below.
+add_library(mm_raster STATIC)
+mm_layer(mm_raster DIRS io raster DEPS mm_core
+         LINK PNG::PNG ZLIB::ZLIB PkgConfig::OPENEXR PkgConfig::CAIRO pugixml::pugixml)
+add_library(mm_engine STATIC)
+mm_layer(mm_engine DIRS engine nodes DEPS mm_fn mm_raster)
+# The formats, side by side: they meet only through the IR.
+add_library(mm_sbs STATIC)
+mm_layer(mm_sbs DIRS sbs DEPS mm_fn mm_raster LINK pugixml::pugixml)
+add_library(mm_compact STATIC)
+mm_layer(mm_compact DIRS compact DEPS mm_fn LINK yaml-cpp)
+# The pictures: they know no file format.
+add_library(mm_render STATIC)
+mm_layer(mm_render DIRS render DEPS mm_engine)
+add_library(mm_viz STATIC)
+mm_layer(mm_viz DIRS viz DEPS mm_render)
+add_library(mm_dataset STATIC)
+mm_layer(mm_dataset DIRS dataset DEPS mm_sbs mm_compact mm_engine)
+add_library(mm_eval STATIC)
+mm_layer(mm_eval DIRS eval DEPS mm_render)
+add_library(mm_synth STATIC)
+mm_layer(mm_synth DIRS synth DEPS mm_eval mm_viz mm_compact)
+add_library(mm_models STATIC)
+mm_layer(mm_models DIRS models DEPS mm_synth mm_dataset LINK PkgConfig::HTTPLIB)
+# Library services of a whole program: open any supported file, render packages, reports.
+add_library(mm_app STATIC)
+mm_layer(mm_app DIRS app DEPS mm_models mm_dataset mm_sbs mm_viz)
 
-# Node implementations register themselves from static initializers: link the whole archive.
-add_library(multimat::lib INTERFACE IMPORTED)
-set_target_properties(multimat::lib PROPERTIES
-  INTERFACE_LINK_LIBRARIES "$<LINK_LIBRARY:WHOLE_ARCHIVE,multimat_core>")
-
+# The command line (argument parsing and printing over the library), and the executable.
+add_library(mm_cli STATIC)
+mm_layer(mm_cli DIRS cli DEPS mm_app)
 add_executable(multimat src/cli/main.cpp)
-target_link_libraries(multimat PRIVATE multimat::lib)
+target_link_libraries(multimat PRIVATE mm_cli)
 
 # The default embedded model (docs/embedded_model.md): trained by the freshly built multimat from
 # the repository's graphs, held-out materials excluded; the same inputs give the same bytes.

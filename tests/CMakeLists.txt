@@ -6,7 +6,7 @@ file(GLOB MM_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(mm_test_support STATIC ${MM_TEST_SUPPORT_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/golden.h)
 set_target_properties(mm_test_support PROPERTIES LINKER_LANGUAGE CXX)
 target_include_directories(mm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mm_test_support PUBLIC multimat::lib GTest::gtest)
+target_link_libraries(mm_test_support PUBLIC mm_cli GTest::gtest)
 target_compile_definitions(mm_test_support PUBLIC
   MM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
@@ -32,7 +32,8 @@ set(MM_TEST_FILTER "*" CACHE STRING "gtest filter of the sharded test runs")
 file(GLOB MM_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${MM_TEST_DIRS})
   get_filename_component(area ${dir} NAME)
-  if(NOT IS_DIRECTORY ${dir} OR area STREQUAL "support" OR area STREQUAL "golden_data")
+  if(NOT IS_DIRECTORY ${dir} OR area STREQUAL "support" OR area STREQUAL "golden_data" OR
+     area STREQUAL "standalone")
     continue()
   endif()
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -62,3 +63,14 @@ foreach(dir ${MM_TEST_DIRS})
                          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endif()
 endforeach()
+
+# A program that links the library alone (mm_app, no command line) and renders a corpus file.
+add_executable(render_package standalone/render_package.cpp)
+target_link_libraries(render_package PRIVATE mm_app)
+add_test(NAME standalone/render_package
+         COMMAND render_package
+                 ${CMAKE_SOURCE_DIR}/../shared/corpus/sbs/RedpathN__SDTemplate/Templates/CustomDefault.sbs
+                 ${CMAKE_BINARY_DIR}/standalone_out 32
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(standalone/render_package PROPERTIES LABELS standalone
+                     PASS_REGULAR_EXPRESSION "PBR_Graph_output_[0-9]+\\.png")

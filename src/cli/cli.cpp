@@ -14,7 +14,15 @@ namespace mm {
 namespace {
 
 std::map<std::string, Subcommand>& registry() {
-  static std::map<std::string, Subcommand> r;
+  static std::map<std::string, Subcommand> r = [] {
+    std::map<std::string, Subcommand> all;
+    for (auto& c : builtin_subcommands()) {
+      std::string name = c.name;
+      MM_INTERNAL_ASSERT(!name.empty() && c.run && !all.count(name));
+      all.emplace(std::move(name), std::move(c));
+    }
+    return all;
+  }();
   return r;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The multimat command line: one executable with subcommands. Each subcommand lives in its own
-// file src/cli/cmd_<name>.cpp and registers itself with MM_REGISTER_SUBCOMMAND; options are rows
-// of the shared table in cli_options.cpp.
+// file src/cli/cmd_<name>.cpp, exposes `<name>_subcommand()`, and is listed once in
+// cli_commands.cpp; options are rows of the shared table in cli_options.cpp.
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -37,6 +37,10 @@ struct Subcommand {
   std::function<int(const CliOptions&)> run;
 };
 
+// The built-in subcommands (cli_commands.cpp).
+std::vector<Subcommand> builtin_subcommands();
+// Adds a subcommand of a program's own (before cli_main runs); a name used twice is an
+// internal error.
 void register_subcommand(Subcommand cmd);
 // All registered subcommands, sorted by name.
 std::vector<const Subcommand*> subcommands();
@@ -49,9 +53,9 @@ std::string general_help();
 
 }  // namespace mm
 
+// For programs that add subcommands of their own: registers one from a static initializer.
 #define MM_CLI_CONCAT2(a, b) a##b
 #define MM_CLI_CONCAT(a, b) MM_CLI_CONCAT2(a, b)
-// Registers a subcommand from a static initializer: MM_REGISTER_SUBCOMMAND(make_cmd());
 #define MM_REGISTER_SUBCOMMAND(expr)                                          \
   static const bool MM_CLI_CONCAT(mm_subcommand_registered_, __LINE__) = [] { \
     ::mm::register_subcommand(expr);                                          \

@@ -72,6 +72,8 @@ Subcommand make_catalog() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_catalog());
+Subcommand catalog_subcommand() {
+  return make_catalog();
+}
 
 }  // namespace mm

@@ -76,6 +76,8 @@ Subcommand make_convert() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_convert());
+Subcommand convert_subcommand() {
+  return make_convert();
+}
 
 }  // namespace mm

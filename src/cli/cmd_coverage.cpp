@@ -55,6 +55,8 @@ Subcommand make_coverage() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_coverage());
+Subcommand coverage_subcommand() {
+  return make_coverage();
+}
 
 }  // namespace mm

@@ -39,6 +39,8 @@ Subcommand make_diff() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_diff());
+Subcommand diff_subcommand() {
+  return make_diff();
+}
 
 }  // namespace mm

@@ -198,7 +198,10 @@ Subcommand make_cmd() {
   return c;
 }
 
-MM_REGISTER_SUBCOMMAND(make_cmd());
-
 }  // namespace
+
+Subcommand generate_subcommand() {
+  return make_cmd();
+}
+
 }  // namespace mm

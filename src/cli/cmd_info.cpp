@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/package_info.h"
 #include "cli/cli.h"
-#include "sbs/sbs_info.h"
 
 namespace mm {
 namespace {
@@ -49,6 +49,8 @@ Subcommand make_info() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_info());
+Subcommand info_subcommand() {
+  return make_info();
+}
 
 }  // namespace mm

@@ -44,6 +44,8 @@ Subcommand make_prep() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_prep());
+Subcommand prep_subcommand() {
+  return make_prep();
+}
 
 }  // namespace mm

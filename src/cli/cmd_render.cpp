@@ -361,6 +361,8 @@ Subcommand make_render() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_render());
+Subcommand render_subcommand() {
+  return make_render();
+}
 
 }  // namespace mm

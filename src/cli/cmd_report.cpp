@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/material_report.h"
 #include "cli/cli.h"
 #include "cli/cli_util.h"
 #include "core/file_util.h"
 #include "engine/engine.h"
 #include "graph/validate.h"
-#include "viz/report.h"
 
 namespace mm {
 namespace {
@@ -86,6 +86,8 @@ Subcommand make_report() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_report());
+Subcommand report_subcommand() {
+  return make_report();
+}
 
 }  // namespace mm

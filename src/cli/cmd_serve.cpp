@@ -55,7 +55,10 @@ Subcommand make_serve() {
   return c;
 }
 
-MM_REGISTER_SUBCOMMAND(make_serve());
-
 }  // namespace
+
+Subcommand serve_subcommand() {
+  return make_serve();
+}
+
 }  // namespace mm

@@ -53,7 +53,10 @@ Subcommand make_cmd() {
   return c;
 }
 
-MM_REGISTER_SUBCOMMAND(make_cmd());
-
 }  // namespace
+
+Subcommand trace_subcommand() {
+  return make_cmd();
+}
+
 }  // namespace mm

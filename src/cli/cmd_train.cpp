@@ -50,6 +50,8 @@ Subcommand make_train() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_train());
+Subcommand train_subcommand() {
+  return make_train();
+}
 
 }  // namespace mm

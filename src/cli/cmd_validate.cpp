@@ -36,6 +36,8 @@ Subcommand make_validate() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_validate());
+Subcommand validate_subcommand() {
+  return make_validate();
+}
 
 }  // namespace mm

@@ -85,6 +85,8 @@ Subcommand make_viz() {
 
 }  // namespace
 
-MM_REGISTER_SUBCOMMAND(make_viz());
+Subcommand viz_subcommand() {
+  return make_viz();
+}
 
 }  // namespace mm

@@ -8,6 +8,7 @@
 #include "core/hash.h"
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
+#include "fn/fn_dynamic.h"
 #include "graph/validate.h"
 
 namespace mm {
@@ -22,11 +23,6 @@ struct AtExit {
 };
 template <class F>
 AtExit(F) -> AtExit<F>;
-
-DynamicResolver& dynamic_resolver() {
-  static DynamicResolver r;
-  return r;
-}
 
 void hash_value(Hasher& h, const Value& v) {
   h.add_u64(v.index());
@@ -194,17 +190,12 @@ bool resolve_params(const Graph& g, const Node& node, const NodeDef& def, PortTy
       out[k] = it->second.value;
       continue;
     }
-    if (!dynamic_resolver()) {
-      diags.push_back(node_diag(g, node, "params." + pd.name,
-                                "dynamic (function graph) values are not executable in this "
-                                "build"));
-      return false;
-    }
     try {
       // A mode-typed ("any") parameter of a gray node takes its gray type, widened to the
       // stored type (the node reads component 0).
       const bool gray_any = pd.gray_type && mode == PortType::Gray;
-      Value v = dynamic_resolver()(*it->second.function, gray_any ? *pd.gray_type : pd.type, dctx);
+      Value v =
+          resolve_dynamic_param(*it->second.function, gray_any ? *pd.gray_type : pd.type, dctx);
       if (gray_any)
         if (auto cv = convert_value(v, pd.type)) v = *cv;
       out[k] = std::move(v);
@@ -236,10 +227,6 @@ Value value_of_output(const Image& img, ValueType type) {
 }
 
 }  // namespace
-
-void set_dynamic_resolver(DynamicResolver r) {
-  dynamic_resolver() = std::move(r);
-}
 
 ImagePtr EvalResult::image(const Graph& g, std::string_view id) const {
   int i = g.index_of(id);
@@ -387,7 +374,7 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     bool ok = false;
   };
   std::vector<Plan> plans(n);
-  DynamicContext dctx{g, opts, parent, opts.seed};
+  DynamicContext dctx{g, &opts.params, opts.functions, parent, opts.seed};
   const uint64_t functions_hash = hash_package_functions(opts.functions);
 
   for (int i : *order) {

@@ -106,20 +106,4 @@ class Engine {
   uint64_t cache_budget_ = 4ull << 30;
 };
 
-// Hook for dynamic (function-graph) parameter values; the function-graph module installs it.
-// Without it, a node with a dynamic parameter fails with a clear diagnostic.
-struct DynamicContext {
-  const Graph& graph;
-  const EvalOptions& options;
-  Int2 size_log2;
-  uint32_t seed;
-  // Values of the node's connected value inputs ("#name"), read by its functions as variables.
-  const std::map<std::string, Value>* node_values = nullptr;
-  // Receives warnings of the resolution (e.g. a variable the graph does not define, read as 0).
-  std::vector<std::string>* warnings = nullptr;
-};
-using DynamicResolver =
-    std::function<Value(const FunctionGraph&, ValueType, const DynamicContext&)>;
-void set_dynamic_resolver(DynamicResolver r);
-
 }  // namespace mm

@@ -70,7 +70,7 @@ FunctionGraph specialize_function(const FunctionGraph& g, const FnLookup& lookup
 }
 
 Value resolve_dynamic_param(const FunctionGraph& fn, ValueType type, const DynamicContext& ctx) {
-  FnLookup exposed = exposed_param_lookup(&ctx.graph, &ctx.options.params);
+  FnLookup exposed = exposed_param_lookup(&ctx.graph, ctx.params);
   // The node's connected value inputs ("#name") first, then the graph's exposed parameters.
   FnLookup params = [&](std::string_view name) -> std::optional<Value> {
     if (ctx.node_values)
@@ -86,7 +86,7 @@ Value resolve_dynamic_param(const FunctionGraph& fn, ValueType type, const Dynam
   FnEnv env;
   env.lookup = builtin_lookup(ctx.size_log2, 3, ctx.seed, params);
   env.seed = ctx.seed;
-  env.functions = ctx.options.functions;
+  env.functions = ctx.functions;
   env.undefined_vars = ctx.warnings;
   FnProgram p = compile_function(fn, env);
   Value v = p.evaluate_once();
@@ -97,9 +97,5 @@ Value resolve_dynamic_param(const FunctionGraph& fn, ValueType type, const Dynam
                   "function returns " + std::string(type_name(type_of(v))) +
                       " but the parameter is " + std::string(type_name(type)));
 }
-
-namespace {
-const bool installed = (set_dynamic_resolver(resolve_dynamic_param), true);
-}  // namespace
 
 }  // namespace mm

@@ -1,6 +1,6 @@
 #pragma once
-// Dynamic parameters: function graphs as parameter values. Installs the engine's dynamic
-// resolver (from a static initializer, so every binary linking the library has it).
+// Dynamic parameters: function graphs as parameter values (the engine resolves a node's
+// dynamic parameters with resolve_dynamic_param).
 //
 // A parameter of a value type gets the function's value, evaluated once (no $pos) with the
 // graph's exposed parameter values. A string-typed parameter whose function does not return a
@@ -11,8 +11,12 @@
 #include <optional>
 #include <string_view>
 
-#include "engine/engine.h"
+#include <map>
+#include <string>
+#include <vector>
+
 #include "graph/function_graph.h"
+#include "graph/graph.h"
 
 namespace mm {
 
@@ -29,7 +33,22 @@ FnLookup builtin_lookup(Int2 size_log2, int tiling, uint32_t seed, FnLookup fall
 // constants of the read type. $-built-ins are kept.
 FunctionGraph specialize_function(const FunctionGraph& g, const FnLookup& lookup);
 
-// The resolver installed into the engine.
+// What a dynamic parameter of one node may read.
+struct DynamicContext {
+  const Graph& graph;
+  const std::map<std::string, Value>* params = nullptr;  // exposed parameter values bound
+  // Function graphs of the package the graph comes from, callable by `instance`.
+  const std::vector<FunctionDef>* functions = nullptr;
+  Int2 size_log2{9, 9};
+  uint32_t seed = 0;
+  // Values of the node's connected value inputs ("#name"), read by its functions as variables.
+  const std::map<std::string, Value>* node_values = nullptr;
+  // Receives warnings of the resolution (e.g. a variable the graph does not define, read as 0).
+  std::vector<std::string>* warnings = nullptr;
+};
+
+// The value of dynamic parameter `fn` of type `type`. Throws UserError for a function that does
+// not type-check or evaluate.
 Value resolve_dynamic_param(const FunctionGraph& fn, ValueType type, const DynamicContext& ctx);
 
 }  // namespace mm

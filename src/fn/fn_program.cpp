@@ -10,7 +10,7 @@
 #include "core/diagnostic.h"
 #include "core/hash.h"
 #include "fn/fn_typecheck.h"
-#include "sbs/sbs_reader.h"
+#include "graph/function_graph.h"
 
 namespace mm {
 

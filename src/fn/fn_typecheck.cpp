@@ -2,7 +2,7 @@
 
 #include "core/diagnostic.h"
 #include "fn/fn_ops.h"
-#include "sbs/sbs_reader.h"
+#include "graph/function_graph.h"
 
 namespace mm {
 

@@ -21,6 +21,11 @@ struct FnNode {
   bool operator==(const FnNode&) const = default;
 };
 
+// Key of FnNode::data holding the raw `type` number of a function node whose type is not a
+// single value type (e.g. 118772, "any", on `instance` nodes in .sbs files); FnNode::type is
+// then Float.
+inline constexpr const char* kFnRawTypeKey = "#type";
+
 struct FunctionGraph {
   std::vector<FnNode> nodes;
   int root = -1;  // index of the output node

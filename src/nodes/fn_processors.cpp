@@ -127,7 +127,9 @@ void valueprocessor(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("pixelprocessor", pixelprocessor);
-MM_REGISTER_NODE("valueprocessor", valueprocessor);
+void register_fn_processors_nodes(NodeRegistry& r) {
+  r.add("pixelprocessor", pixelprocessor);
+  r.add("valueprocessor", valueprocessor);
+}
 
 }  // namespace mm

@@ -711,6 +711,8 @@ void fxmaps(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("fxmaps", fxmaps);
+void register_fxmap_nodes(NodeRegistry& r) {
+  r.add("fxmaps", fxmaps);
+}
 
 }  // namespace mm

@@ -84,9 +84,11 @@ void output_node(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("input_color", input_color);
-MM_REGISTER_NODE("input_grayscale", input_grayscale);
-MM_REGISTER_NODE("input_value", input_value);
-MM_REGISTER_NODE("output", output_node);
+void register_graph_io_nodes(NodeRegistry& r) {
+  r.add("input_color", input_color);
+  r.add("input_grayscale", input_grayscale);
+  r.add("input_value", input_value);
+  r.add("output", output_node);
+}
 
 }  // namespace mm

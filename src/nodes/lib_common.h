@@ -15,7 +15,7 @@
 #include "core/sampling.h"
 #include "core/thread_pool.h"
 #include "engine/node_context.h"
-#include "nodes/lib_mip.h"
+#include "nodes/pattern_stamp_mip.h"
 
 namespace mm::lib {
 

@@ -578,13 +578,15 @@ void passthrough(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("levels", levels);
-MM_REGISTER_NODE("curve", curve);
-MM_REGISTER_NODE("hsl", hsl);
-MM_REGISTER_NODE("gradient", gradient_map);
-MM_REGISTER_NODE("grayscaleconversion", grayscale_conversion);
-MM_REGISTER_NODE("shuffle", shuffle);
-MM_REGISTER_NODE("uniform", uniform);
-MM_REGISTER_NODE("passthrough", passthrough);
+void register_pixel_adjust_nodes(NodeRegistry& r) {
+  r.add("levels", levels);
+  r.add("curve", curve);
+  r.add("hsl", hsl);
+  r.add("gradient", gradient_map);
+  r.add("grayscaleconversion", grayscale_conversion);
+  r.add("shuffle", shuffle);
+  r.add("uniform", uniform);
+  r.add("passthrough", passthrough);
+}
 
 }  // namespace mm

@@ -279,6 +279,8 @@ void blend(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("blend", blend);
+void register_pixel_blend_nodes(NodeRegistry& r) {
+  r.add("blend", blend);
+}
 
 }  // namespace mm

@@ -166,8 +166,10 @@ void emboss(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("sharpen", sharpen);
-MM_REGISTER_NODE("normal", normal_map);
-MM_REGISTER_NODE("emboss", emboss);
+void register_pixel_filter_local_nodes(NodeRegistry& r) {
+  r.add("sharpen", sharpen);
+  r.add("normal", normal_map);
+  r.add("emboss", emboss);
+}
 
 }  // namespace mm

@@ -141,6 +141,8 @@ void bitmap(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("bitmap", bitmap);
+void register_spatial_bitmap_nodes(NodeRegistry& r) {
+  r.add("bitmap", bitmap);
+}
 
 }  // namespace mm

@@ -187,8 +187,10 @@ Image directional_blur(const Image& in, double r, double angle_turns, ThreadPool
 }
 }  // namespace spatial
 
-MM_REGISTER_NODE("blur", blur);
-MM_REGISTER_NODE("dirmotionblur", dirmotionblur);
-MM_REGISTER_NODE("motionblur", motionblur);
+void register_spatial_blur_nodes(NodeRegistry& r) {
+  r.add("blur", blur);
+  r.add("dirmotionblur", dirmotionblur);
+  r.add("motionblur", motionblur);
+}
 
 }  // namespace mm

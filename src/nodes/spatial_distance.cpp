@@ -195,6 +195,8 @@ void distance(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("distance", distance);
+void register_spatial_distance_nodes(NodeRegistry& r) {
+  r.add("distance", distance);
+}
 
 }  // namespace mm

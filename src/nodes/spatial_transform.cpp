@@ -159,7 +159,9 @@ void dyngradient(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("transformation", transformation);
-MM_REGISTER_NODE("dyngradient", dyngradient);
+void register_spatial_transform_nodes(NodeRegistry& r) {
+  r.add("transformation", transformation);
+  r.add("dyngradient", dyngradient);
+}
 
 }  // namespace mm

@@ -74,7 +74,9 @@ void directionalwarp(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("warp", warp);
-MM_REGISTER_NODE("directionalwarp", directionalwarp);
+void register_spatial_warp_nodes(NodeRegistry& r) {
+  r.add("warp", warp);
+  r.add("directionalwarp", directionalwarp);
+}
 
 }  // namespace mm

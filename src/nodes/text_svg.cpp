@@ -10,8 +10,8 @@
 #include "engine/node_context.h"
 #include "engine/node_registry.h"
 #include "io/safe_path.h"
-#include "viz/fonts.h"
-#include "viz/svg_render.h"
+#include "raster/fonts.h"
+#include "raster/svg_render.h"
 
 namespace mm {
 namespace {
@@ -213,7 +213,9 @@ void svg(NodeContext& c) {
 
 }  // namespace
 
-MM_REGISTER_NODE("text", text);
-MM_REGISTER_NODE("svg", svg);
+void register_text_svg_nodes(NodeRegistry& r) {
+  r.add("text", text);
+  r.add("svg", svg);
+}
 
 }  // namespace mm

@@ -1,4 +1,4 @@
-#include "viz/fonts.h"
+#include "raster/fonts.h"
 
 #include <cairo-ft.h>
 #include <cairo.h>

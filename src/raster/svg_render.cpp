@@ -1,4 +1,4 @@
-#include "viz/svg_render.h"
+#include "raster/svg_render.h"
 
 #include <cairo.h>
 

@@ -39,10 +39,6 @@ Package read_sbs_file(const std::filesystem::path& path, const SbsReadOptions& o
 int sbs_type_number(ValueType t);  // 0 for types without a number (gradient, curve)
 std::optional<ValueType> sbs_value_type(long number);
 
-// Key of FnNode::data holding the raw `type` number of a function node whose type is not a
-// single value type (e.g. 118772, "any", on `instance` nodes); FnNode::type is then Float.
-inline constexpr const char* kFnRawTypeKey = "#type";
-
 // Node type (custom, kind Input) of the input node of a connectable value parameter.
 inline constexpr const char* kValueInputType = "input_value";
 

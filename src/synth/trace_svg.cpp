@@ -9,7 +9,7 @@
 #include <set>
 
 #include "core/diagnostic.h"
-#include "viz/fonts.h"
+#include "raster/fonts.h"
 
 namespace mm {
 

@@ -7,8 +7,8 @@
 
 #include "engine/engine.h"
 #include "graph/graph.h"
+#include "raster/fonts.h"
 #include "render/preview.h"
-#include "viz/fonts.h"
 
 namespace mm {
 namespace {

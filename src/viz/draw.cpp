@@ -10,8 +10,8 @@
 
 #include "core/diagnostic.h"
 #include "io/image_io.h"
+#include "raster/fonts.h"
 #include "render/preview.h"
-#include "viz/fonts.h"
 
 namespace mm {
 namespace {

@@ -1,4 +1,4 @@
-// The noise generators evaluated row by row (lib_noise.cpp, Octave::eval_row) give exactly the
+// The noise generators evaluated row by row (noise_base.cpp, Octave::eval_row) give exactly the
 // per-pixel pictures of their goldens, at every thread count.
 #include <gtest/gtest.h>
 

@@ -159,7 +159,7 @@ TEST(FnNodes, DynamicValueOfAnOrdinaryParameter) {
   Graph g;
   g.params = {float_param("gain", 0.25f)};
   EvalOptions o;
-  DynamicContext ctx{g, o, Int2{3, 2}, 0};
+  DynamicContext ctx{g, &o.params, o.functions, Int2{3, 2}, 0};
   EXPECT_EQ(resolve_dynamic_param(fn, ValueType::Float, ctx), Value(8.5f));
   o.params["gain"] = 1.f;
   EXPECT_EQ(resolve_dynamic_param(fn, ValueType::Float, ctx), Value(10.f));

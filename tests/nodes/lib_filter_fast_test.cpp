@@ -9,7 +9,7 @@
 
 #include "core/hash.h"
 #include "core/thread_pool.h"
-#include "nodes/lib_filter_common.h"
+#include "nodes/filter_common.h"
 #include "support/test_images.h"
 
 namespace mm::test::libfast {

@@ -1,4 +1,4 @@
-// Dirt and grunge generators (lib_grunge.cpp): the property table, the common grunge controls
+// Dirt and grunge generators (noise_grunge.cpp): the property table, the common grunge controls
 // (Invert is the exact complement, Balance brightens, Contrast spreads), Cracks, the dirt
 // gradient's direction, and that every map has its own look.
 #include <gtest/gtest.h>

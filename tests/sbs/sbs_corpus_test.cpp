@@ -10,9 +10,9 @@
 #include <map>
 #include <set>
 
+#include "app/package_info.h"
 #include "compact/compact.h"
 #include "core/file_util.h"
-#include "sbs/sbs_info.h"
 #include "sbs/sbs_reader.h"
 #include "sbs/sbs_writer.h"
 

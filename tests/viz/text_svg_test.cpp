@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "engine/engine.h"
+#include "raster/svg_render.h"
 #include "support/run_cli.h"
-#include "viz/svg_render.h"
 
 namespace mm {
 namespace {
