@@ -6,8 +6,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(MM_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
-target_compile_options(multimat_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined
-                       -fno-omit-frame-pointer)
+foreach(lib ${MM_LIBRARIES})
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer)
+endforeach()
 
 file(GLOB MM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${MM_FUZZ_SOURCES})
@@ -15,5 +17,5 @@ foreach(src ${MM_FUZZ_SOURCES})
   add_executable(fuzz_${name} ${src})
   target_compile_options(fuzz_${name} PRIVATE ${MM_FUZZ_FLAGS})
   target_link_options(fuzz_${name} PRIVATE ${MM_FUZZ_FLAGS})
-  target_link_libraries(fuzz_${name} PRIVATE multimat::lib)
+  target_link_libraries(fuzz_${name} PRIVATE mm_app)
 endforeach()
