@@ -1,6 +1,7 @@
 #pragma once
-// The opcode table of function graphs: operand slots (in their canonical order) and the result
-// type each opcode implies. Shared by the text form, the type checker and the compiler.
+// The opcode table of function graphs, the one list of opcodes: operand slots (in their canonical
+// order) and the result type each opcode implies. Shared by the text form, the type checker, the
+// compiler and the grammars.
 #include <map>
 #include <optional>
 #include <string>
@@ -15,6 +16,8 @@ struct FnOpInfo {
   std::string_view name;
   std::vector<std::string_view> slots;  // canonical order; empty for leaves
   bool leaf = false;                    // const_*, get_*, Pi: no operands, data only
+  std::optional<ValueType> result;      // the result type, when the opcode fixes it
+  std::string_view result_as;           // else the operand whose type it takes (empty: none)
 };
 
 // nullptr for opcodes outside the table (e.g. `instance`, or unknown names).

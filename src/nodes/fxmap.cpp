@@ -468,7 +468,7 @@ class FxMapRun {
         b.by += boy;
         eval(p, kPatternType, s, v);
         const int type = to_int(v[0]);
-        if (type > kNone && type < kPatternCount) submit(p, s, b, type);
+        if (type > kNone && type < kFxMapCount) submit(p, s, b, type);
         const float h = std::ldexp(1.f, -s.depth - 2);
         for (int k = 0; k < int(p.children.size()) && k < 4; ++k) {
           if (p.children[k] < 0) continue;

@@ -2,34 +2,16 @@
 // FX-map pattern shapes: the value of each built-in pattern at pattern coordinates (x, y) in
 // [-1, 1]^2 (the pattern square; the caller only asks inside it) with variation v. The formulas
 // are those of the research reimplementation DiffMat (Adobe documents none of them): see
-// /work/shared/reference/functions_fxmap.md section 5.5 and docs/fxmap.md.
+// shared/reference/functions_fxmap.md section 5.5 and docs/fxmap.md.
 #include <algorithm>
 #include <cmath>
 
+#include "nodes/pattern_kinds.h"
+
 namespace mm::fxmap {
 
-// Pattern type indices as stored in .sbs (patterntype).
-enum Pattern : int {
-  kNone = 0,
-  kImage = 1,
-  kSquare = 2,
-  kDisc = 3,
-  kParaboloid = 4,
-  kBell = 5,
-  kGaussian = 6,
-  kThorn = 7,
-  kPyramid = 8,
-  kBrick = 9,
-  kGradation = 10,
-  kWaves = 11,
-  kHalfBell = 12,
-  kRidgedBell = 13,
-  kCrescent = 14,
-  kCapsule = 15,
-  kCone = 16,
-  kGradationOffset = 17,
-  kPatternCount = 18,
-};
+// Pattern type indices as stored in .sbs (patterntype): the one list in pattern_kinds.h.
+using namespace pattern_kind;
 
 inline float bell(float r2) {
   float t = 1.f - std::min(r2, 1.f);
@@ -100,7 +82,7 @@ inline float shape(float x, float y, float v) {
   } else if constexpr (P == kGradationOffset) {
     return (x + 1.f) * 0.5f + v;
   } else {
-    static_assert(P >= kSquare && P < kPatternCount, "not a shape pattern");
+    static_assert(P >= kSquare && P < kFxMapCount, "not a shape pattern");
     return 0.f;
   }
 }

@@ -15,6 +15,7 @@
 #include "core/sampling.h"
 #include "core/thread_pool.h"
 #include "engine/node_context.h"
+#include "nodes/pattern_kinds.h"
 #include "nodes/pattern_stamp_mip.h"
 
 namespace mm::lib {
@@ -79,29 +80,8 @@ inline float rnd_normal(uint64_t s, int i, int j) {
   return std::sqrt(-2.f * std::log(u1)) * std::cos(kTau * u2);
 }
 
-// FX-map quadrant pattern indices (sbs_format.md / library_nodes.md §0.9); Shape adds
-// hemisphere at the end of its own enum.
-enum Pattern : int {
-  kNone = 0,
-  kImage = 1,
-  kSquare = 2,
-  kDisc = 3,
-  kParaboloid = 4,
-  kBell = 5,
-  kGaussian = 6,
-  kThorn = 7,
-  kPyramid = 8,
-  kBrick = 9,
-  kGradation = 10,
-  kWaves = 11,
-  kHalfBell = 12,
-  kRidgedBell = 13,
-  kCrescent = 14,
-  kCapsule = 15,
-  kCone = 16,
-  kGradationOffset = 17,
-  kHemisphere = 18,
-};
+// FX-map quadrant pattern indices (pattern_kinds.h; Shape adds hemisphere at the end).
+using namespace pattern_kind;
 
 // Profile of a pattern at (x, y) in pattern space [-1, 1]² (0 outside). `var` is the pattern
 // specific parameter in [0, 1]; `aa` is the width of one pixel in pattern space, used to
