@@ -271,34 +271,103 @@ void Engine::cache_put(uint64_t key, const std::vector<ImagePtr>& outputs) {
   cache_used_ += bytes;
 }
 
-EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
-  using clock = std::chrono::steady_clock;
+// One evaluation of a graph, in the order of its steps: check the graph, find the nodes the
+// targets need, read the graph's own settings, plan every node (inputs, parameters, size, seed,
+// format, tiling, cache key), check the memory the plan needs, then execute in topological
+// order (or reuse the cache).
+struct Engine::Run {
+  // What planning decided for one node.
+  struct Plan {
+    const NodeDef* def = nullptr;
+    std::vector<Value> params;
+    std::vector<int> input_src;  // node index per def input, -1 if none
+    std::vector<int> input_out;  // output index of the source
+    std::vector<int> out_channels;
+    // Value connections: "#name" slot, source node index, source output index.
+    struct ValueSrc {
+      std::string slot;
+      int src = -1, out = 0;
+    };
+    std::vector<ValueSrc> value_src;
+    int tiling = 3, format = 0;
+    uint32_t seed = 0;
+    uint64_t bytes = 0;  // estimated size of the outputs
+    bool ok = false;
+  };
+
+  Engine& engine;
+  const Graph& g;
+  const EvalOptions& opts;
+  const int n;
+  ThreadPool& pool;
   EvalResult res;
-  const int n = static_cast<int>(g.nodes.size());
-  res.nodes.resize(n);
-  ThreadPool& pool = opts.pool ? *opts.pool : ThreadPool::global();
-
   GraphTypes types;
-  ValidateOptions vopts;
-  vopts.require_outputs = false;
-  Diagnostics vd = validate(g, catalog_, &types, vopts);
-  std::set<std::string> invalid;
-  for (auto& d : vd) {
-    if (d.severity == Severity::Error) invalid.insert(d.node);
-    res.diagnostics.push_back(std::move(d));
-  }
-  auto order = topological_order(g);
-  if (!order) {
-    res.failed = n;
-    return res;
-  }
-
+  std::set<std::string> invalid;  // nodes validation rejected
+  std::optional<std::vector<int>> order;
   std::map<std::string_view, int> index;
-  for (int i = 0; i < n; ++i) index.emplace(g.nodes[i].id, i);
+  std::vector<char> needed;
+  Int2 parent{9, 9};
+  int parent_format = 0, parent_tiling = 3;
+  std::vector<Plan> plans;
+  std::vector<int> uses;   // consumers of each node still to run
+  std::vector<char> kept;  // outputs the caller asked for
+  std::vector<char> done;
 
-  // Which nodes are needed.
-  std::vector<char> needed(n, opts.targets.empty() ? 1 : 0);
-  if (!opts.targets.empty()) {
+  Run(Engine& e, const Graph& graph, const EvalOptions& o)
+      : engine(e),
+        g(graph),
+        opts(o),
+        n(static_cast<int>(graph.nodes.size())),
+        pool(o.pool ? *o.pool : ThreadPool::global()) {
+    res.nodes.resize(n);
+  }
+
+  EvalResult evaluate() {
+    if (!validate_graph()) return std::move(res);
+    mark_needed();
+    if (!read_graph_settings()) return std::move(res);
+    warn_unknown_exposed_params();
+    plans.resize(n);
+    const DynamicContext dctx{g, &opts.params, opts.functions, parent, opts.seed};
+    const uint64_t functions_hash = hash_package_functions(opts.functions);
+    for (int i : *order)
+      if (needed[i]) plan_node(i, dctx, functions_hash);
+    if (!check_memory()) return std::move(res);
+    done.assign(n, 0);
+    for (int i : *order)
+      if (needed[i]) execute_node(i, dctx);
+    return std::move(res);
+  }
+
+  Diagnostic graph_diag(const std::string& field, const std::string& message) const {
+    Diagnostic d;
+    d.graph = g.name;
+    d.field = field;
+    d.message = message;
+    return d;
+  }
+
+  // Validation (every problem reported; the nodes with errors are not planned) and the order.
+  bool validate_graph() {
+    ValidateOptions vopts;
+    vopts.require_outputs = false;
+    for (auto& d : validate(g, engine.catalog_, &types, vopts)) {
+      if (d.severity == Severity::Error) invalid.insert(d.node);
+      res.diagnostics.push_back(std::move(d));
+    }
+    order = topological_order(g);
+    if (!order) {
+      res.failed = n;
+      return false;
+    }
+    for (int i = 0; i < n; ++i) index.emplace(g.nodes[i].id, i);
+    return true;
+  }
+
+  // Which nodes the targets need (every node without targets).
+  void mark_needed() {
+    needed.assign(n, opts.targets.empty() ? 1 : 0);
+    if (opts.targets.empty()) return;
     std::vector<int> stack;
     for (const auto& t : opts.targets) {
       auto it = index.find(t);
@@ -324,105 +393,101 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     }
   }
 
-  // Graph-level settings.
-  Int2 parent = opts.size_log2.value_or(Int2{9, 9});
-  if (!opts.size_log2) {
-    auto it = g.base_params.find("outputsize");
-    if (it != g.base_params.end() && std::holds_alternative<Int2>(it->second.value) &&
-        it->second.inherit.value_or(Inherit::Absolute) == Inherit::Absolute)
-      parent = std::get<Int2>(it->second.value);
+  // The parent size (the evaluation's, else the graph's absolute size), format and tiling.
+  bool read_graph_settings() {
+    parent = opts.size_log2.value_or(Int2{9, 9});
+    if (!opts.size_log2) {
+      auto it = g.base_params.find("outputsize");
+      if (it != g.base_params.end() && std::holds_alternative<Int2>(it->second.value) &&
+          it->second.inherit.value_or(Inherit::Absolute) == Inherit::Absolute)
+        parent = std::get<Int2>(it->second.value);
+    }
+    for (int a = 0; a < 2; ++a)
+      if (parent[a] < 0 || parent[a] > kMaxSizeLog2) {
+        res.diagnostics.push_back(
+            graph_diag("outputsize",
+                       "graph size 2^" + std::to_string(parent[a]) + " is outside 1..8192 pixels"));
+        res.failed = n;
+        return false;
+      }
+    parent_format = base_param<int32_t>(g, "format", 0);
+    parent_tiling = base_param<int32_t>(g, "tiling", 3);
+    return true;
   }
-  for (int a = 0; a < 2; ++a)
-    if (parent[a] < 0 || parent[a] > kMaxSizeLog2) {
-      Diagnostic d;
-      d.graph = g.name;
-      d.field = "outputsize";
-      d.message = "graph size 2^" + std::to_string(parent[a]) + " is outside 1..8192 pixels";
-      res.diagnostics.push_back(d);
-      res.failed = n;
-      return res;
-    }
-  const int parent_format = base_param<int32_t>(g, "format", 0);
-  const int parent_tiling = base_param<int32_t>(g, "tiling", 3);
 
-  // Exposed parameter values (defaults overridden by options).
-  for (const auto& [id, v] : opts.params)
-    if (!g.find_param(id)) {
-      Diagnostic d;
-      d.graph = g.name;
-      d.field = "params." + id;
-      d.message = "graph has no exposed parameter '" + id + "'";
-      d.severity = Severity::Warning;
-      res.diagnostics.push_back(d);
-    }
+  void warn_unknown_exposed_params() {
+    for (const auto& [id, v] : opts.params)
+      if (!g.find_param(id)) {
+        Diagnostic d = graph_diag("params." + id, "graph has no exposed parameter '" + id + "'");
+        d.severity = Severity::Warning;
+        res.diagnostics.push_back(d);
+      }
+  }
 
-  struct Plan {
-    const NodeDef* def = nullptr;
-    std::vector<Value> params;
-    std::vector<int> input_src;  // node index per def input, -1 if none
-    std::vector<int> input_out;  // output index of the source
-    std::vector<int> out_channels;
-    // Value connections: "#name" slot, source node index, source output index.
-    struct ValueSrc {
-      std::string slot;
-      int src = -1, out = 0;
-    };
-    std::vector<ValueSrc> value_src;
-    int tiling = 3, format = 0;
-    uint32_t seed = 0;
-    uint64_t bytes = 0;  // estimated size of the outputs
-    bool ok = false;
-  };
-  std::vector<Plan> plans(n);
-  DynamicContext dctx{g, &opts.params, opts.functions, parent, opts.seed};
-  const uint64_t functions_hash = hash_package_functions(opts.functions);
+  // ---- planning --------------------------------------------------------------------------
 
-  for (int i : *order) {
-    if (!needed[i]) continue;
+  void plan_node(int i, const DynamicContext& dctx, uint64_t functions_hash) {
     const Node& node = g.nodes[i];
     Plan& p = plans[i];
-    NodeResult& r = res.nodes[i];
-    p.def = node_def(node, catalog_);
-    if (!p.def || invalid.count(node.id)) continue;
+    p.def = node_def(node, engine.catalog_);
+    if (!p.def || invalid.count(node.id)) return;
+    if (!plan_inputs(i)) {
+      res.diagnostics.push_back(
+          node_diag(g, node, "inputs", "not executed: an input node failed", Severity::Note));
+      return;
+    }
+    if (!plan_params(i, dctx)) return;
+    if (!plan_size(i)) return;
+    plan_inherited(i);
+    res.nodes[i].hash = node_key(i, functions_hash);
     const NodeDef& def = *p.def;
-    // Inputs.
-    bool inputs_ok = true;
+    const NodeResult& r = res.nodes[i];
+    // A value output is a 1x1 image of its components, whatever the node's size.
+    for (size_t k = 0; k < p.out_channels.size(); ++k)
+      p.bytes += k < def.outputs.size() && def.outputs[k].value
+                     ? 4 * sizeof(float)
+                     : uint64_t(r.width) * r.height * p.out_channels[k] * sizeof(float);
+    p.ok = true;
+  }
+
+  // The source of each image input and of each value connection; false if one failed.
+  bool plan_inputs(int i) {
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
+    const NodeDef& def = *p.def;
     p.input_src.assign(def.inputs.size(), -1);
     p.input_out.assign(def.inputs.size(), 0);
     for (size_t k = 0; k < def.inputs.size(); ++k) {
       auto it = node.inputs.find(def.inputs[k].name);
       if (it == node.inputs.end()) continue;
       int src = index.at(it->second.node);
-      if (!plans[src].ok) {
-        inputs_ok = false;
-        break;
-      }
+      if (!plans[src].ok) return false;
       p.input_src[k] = src;
-      p.input_out[k] = it->second.output.empty()
-                           ? 0
-                           : node_def(g.nodes[src], catalog_)->output_index(it->second.output);
+      p.input_out[k] =
+          it->second.output.empty()
+              ? 0
+              : node_def(g.nodes[src], engine.catalog_)->output_index(it->second.output);
     }
     for (const auto& [slot, conn] : node.inputs) {
-      if (!is_value_slot(slot) || !inputs_ok) continue;
+      if (!is_value_slot(slot)) continue;
       auto it = index.find(conn.node);
       if (it == index.end()) continue;  // reported by validate
       int src = it->second;
-      if (!plans[src].ok) {
-        inputs_ok = false;
-        break;
-      }
-      int out =
-          conn.output.empty() ? 0 : node_def(g.nodes[src], catalog_)->output_index(conn.output);
+      if (!plans[src].ok) return false;
+      int out = conn.output.empty()
+                    ? 0
+                    : node_def(g.nodes[src], engine.catalog_)->output_index(conn.output);
       p.value_src.push_back({slot, src, std::max(out, 0)});
     }
-    if (!inputs_ok) {
-      res.diagnostics.push_back(
-          node_diag(g, node, "inputs", "not executed: an input node failed", Severity::Note));
-      continue;
-    }
-    // Parameters. Value inputs are not known before their sources run: here they read as zeros
-    // of their declared types (for type checking; the cache key hashes their sources instead)
-    // and the functions are resolved again with the real values at execution.
+    return true;
+  }
+
+  // Parameters. Value inputs are not known before their sources run: here they read as zeros of
+  // their declared types (for type checking; the cache key hashes their sources instead) and
+  // the functions are resolved again with the real values at execution.
+  bool plan_params(int i, const DynamicContext& dctx) {
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
     std::map<std::string, Value> zero_values;
     for (const auto& vs : p.value_src) {
       auto t = node.value_inputs.find(vs.slot);
@@ -433,7 +498,8 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     DynamicContext ndctx = dctx;
     ndctx.node_values = &zero_values;
     ndctx.warnings = &undefined;
-    bool params_ok = resolve_params(g, node, def, types.mode[i], ndctx, p.params, res.diagnostics);
+    const bool ok =
+        resolve_params(g, node, *p.def, types.mode[i], ndctx, p.params, res.diagnostics);
     std::sort(undefined.begin(), undefined.end());
     undefined.erase(std::unique(undefined.begin(), undefined.end()), undefined.end());
     for (const auto& u : undefined)
@@ -443,30 +509,39 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
                                               "input, function input or earlier set of that "
                                               "name); it reads as 0",
                                           Severity::Warning));
-    if (!params_ok) continue;
-    auto inherit_of = [&](const char* name) {
-      const ParamDef* pd = def.find_param(name);
-      auto it = node.params.find(name);
-      if (it != node.params.end() && it->second.inherit) return *it->second.inherit;
-      return pd ? pd->default_inherit : Inherit::Absolute;
-    };
-    auto param_index = [&](const char* name) -> int {
-      for (size_t k = 0; k < def.params.size(); ++k)
-        if (def.params[k].name == name) return static_cast<int>(k);
-      return -1;
-    };
-    // Primary input (size inheritance).
+    return ok;
+  }
+
+  Inherit inherit_of(const Node& node, const NodeDef& def, const char* name) const {
+    const ParamDef* pd = def.find_param(name);
+    auto it = node.params.find(name);
+    if (it != node.params.end() && it->second.inherit) return *it->second.inherit;
+    return pd ? pd->default_inherit : Inherit::Absolute;
+  }
+
+  static int param_index(const NodeDef& def, const char* name) {
+    for (size_t k = 0; k < def.params.size(); ++k)
+      if (def.params[k].name == name) return static_cast<int>(k);
+    return -1;
+  }
+
+  // The output size: `outputsize` absolute, relative to the parent or to the primary input
+  // (size inheritance); without it, the primary input's.
+  bool plan_size(int i) {
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
+    const NodeDef& def = *p.def;
+    NodeResult& r = res.nodes[i];
     int primary_src = -1;
     for (size_t k = 0; k < def.inputs.size(); ++k)
       if (p.input_src[k] >= 0 && (def.inputs[k].primary || primary_src < 0)) {
         if (def.inputs[k].primary || primary_src < 0) primary_src = p.input_src[k];
         if (def.inputs[k].primary) break;
       }
-    // Size.
     Int2 size = parent;
-    if (int k = param_index("outputsize"); k >= 0) {
+    if (int k = param_index(def, "outputsize"); k >= 0) {
       Int2 v = std::get<Int2>(p.params[k]);
-      Inherit inh = inherit_of("outputsize");
+      Inherit inh = inherit_of(node, def, "outputsize");
       Int2 base = parent;
       if (inh == Inherit::RelativeToInput && primary_src >= 0)
         base = {res.nodes[primary_src].width_log2, res.nodes[primary_src].height_log2};
@@ -474,29 +549,33 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     } else if (primary_src >= 0) {
       size = {res.nodes[primary_src].width_log2, res.nodes[primary_src].height_log2};
     }
-    bool size_ok = true;
     for (int a = 0; a < 2; ++a) {
       if (size[a] > kMaxSizeLog2) {
         res.diagnostics.push_back(node_diag(g, node, "params.outputsize",
                                             "output size 2^" + std::to_string(size[a]) + " = " +
                                                 std::to_string(1ll << std::min(size[a], 40)) +
                                                 " pixels is over the limit of 8192 (2^13)"));
-        size_ok = false;
-        break;
+        return false;
       }
       size[a] = std::max(size[a], 0);
     }
-    if (!size_ok) continue;
     r.width_log2 = size[0];
     r.height_log2 = size[1];
     r.width = 1 << size[0];
     r.height = 1 << size[1];
-    // Seed, format, tiling.
+    return true;
+  }
+
+  // Seed, format and tiling (inherited from the graph unless absolute), output channels.
+  void plan_inherited(int i) {
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
+    const NodeDef& def = *p.def;
     auto inherited_int = [&](const char* name, int parent_value) {
-      int k = param_index(name);
+      int k = param_index(def, name);
       if (k < 0) return parent_value;
       int v = std::get<int32_t>(p.params[k]);
-      Inherit inh = inherit_of(name);
+      Inherit inh = inherit_of(node, def, name);
       if (inh == Inherit::Absolute) return v;
       if (std::string_view(name) == "randomseed") return parent_value + v;
       return parent_value;  // format/tiling relative to parent: take the parent's value
@@ -506,7 +585,15 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
     p.tiling = inherited_int("tiling", parent_tiling);
     p.out_channels.clear();
     for (PortType t : types.outputs[i]) p.out_channels.push_back(t == PortType::Gray ? 1 : 4);
-    // Hash.
+  }
+
+  // The cache key: type, resolved parameters, inputs' keys and channels, size, seed, tiling,
+  // format, colour mode, bound images and values of input nodes.
+  uint64_t node_key(int i, uint64_t functions_hash) const {
+    const Node& node = g.nodes[i];
+    const Plan& p = plans[i];
+    const NodeDef& def = *p.def;
+    const NodeResult& r = res.nodes[i];
     Hasher h;
     h.add_string(def.name);
     if (node.custom_def) h.add_string(def.sbs_package);
@@ -522,7 +609,8 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
       h.add_string(vs.slot);
       h.add_u64(res.nodes[vs.src].hash ^ mix64(vs.out + 1));
     }
-    h.add_i64(size[0]).add_i64(size[1]).add_u64(p.seed).add_i64(p.tiling).add_i64(p.format);
+    h.add_i64(r.width_log2).add_i64(r.height_log2).add_u64(p.seed).add_i64(p.tiling);
+    h.add_i64(p.format);
     h.add_u64(types.mode[i] == PortType::Color);
     if (def.kind == NodeKind::Input) {
       // Bound images are part of the key by identity of their content pointer and size.
@@ -539,70 +627,66 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
           hash_value(h, gp->default_value);
       }
     }
-    r.hash = h.value();
-    // A value output is a 1x1 image of its components, whatever the node's size.
-    for (size_t k = 0; k < p.out_channels.size(); ++k)
-      p.bytes += k < def.outputs.size() && def.outputs[k].value
-                     ? 4 * sizeof(float)
-                     : uint64_t(r.width) * r.height * p.out_channels[k] * sizeof(float);
-    p.ok = true;
+    return h.value();
+  }
+
+  // ---- memory ----------------------------------------------------------------------------
+
+  template <class F>
+  void for_each_source(int i, F&& f) const {
+    for (int src : plans[i].input_src)
+      if (src >= 0) f(src);
+    for (const auto& vs : plans[i].value_src) f(vs.src);
   }
 
   // Consumers of each output still to run (value connections included), and the nodes whose
   // outputs the caller asked for: without intermediates, an output is released when its last
-  // consumer has run, unless it is a target; outputs nothing consumes stay.
-  std::vector<int> uses(n, 0);
-  std::vector<char> kept(n, 0);
-  auto for_each_source = [&](int i, auto&& f) {
-    for (int src : plans[i].input_src)
-      if (src >= 0) f(src);
-    for (const auto& vs : plans[i].value_src) f(vs.src);
-  };
-  for (int i : *order)
-    if (needed[i] && plans[i].ok) for_each_source(i, [&](int src) { ++uses[src]; });
-  for (const auto& t : opts.targets)
-    if (auto it = index.find(t); it != index.end()) kept[it->second] = 1;
-  uint64_t estimated = 0;
-  if (opts.keep_intermediates) {
+  // consumer has run, unless it is a target; outputs nothing consumes stay. Refuses a plan
+  // whose images exceed the budget.
+  bool check_memory() {
+    uses.assign(n, 0);
+    kept.assign(n, 0);
     for (int i : *order)
-      if (needed[i] && plans[i].ok) estimated += plans[i].bytes;
-  } else {
-    // The peak of the live outputs over the execution order: a node's inputs are live while
-    // it runs, next to its own outputs.
-    std::vector<int> left = uses;
-    uint64_t live = 0;
-    for (int i : *order) {
-      if (!needed[i] || !plans[i].ok) continue;
-      live += plans[i].bytes;
-      estimated = std::max(estimated, live);
-      for_each_source(i, [&](int src) {
-        if (--left[src] == 0 && !kept[src]) live -= plans[src].bytes;
-      });
+      if (needed[i] && plans[i].ok) for_each_source(i, [&](int src) { ++uses[src]; });
+    for (const auto& t : opts.targets)
+      if (auto it = index.find(t); it != index.end()) kept[it->second] = 1;
+    uint64_t estimated = 0;
+    if (opts.keep_intermediates) {
+      for (int i : *order)
+        if (needed[i] && plans[i].ok) estimated += plans[i].bytes;
+    } else {
+      // The peak of the live outputs over the execution order: a node's inputs are live while
+      // it runs, next to its own outputs.
+      std::vector<int> left = uses;
+      uint64_t live = 0;
+      for (int i : *order) {
+        if (!needed[i] || !plans[i].ok) continue;
+        live += plans[i].bytes;
+        estimated = std::max(estimated, live);
+        for_each_source(i, [&](int src) {
+          if (--left[src] == 0 && !kept[src]) live -= plans[src].bytes;
+        });
+      }
     }
-  }
-
-  if (estimated > opts.memory_budget) {
-    Diagnostic d;
-    d.graph = g.name;
-    d.message = "graph needs about " + std::to_string(estimated >> 20) + " MiB of images" +
+    if (estimated <= opts.memory_budget) return true;
+    res.diagnostics.push_back(graph_diag(
+        "", "graph needs about " + std::to_string(estimated >> 20) + " MiB of images" +
                 (opts.keep_intermediates ? "" : " at once") + ", over the memory budget of " +
                 std::to_string(opts.memory_budget >> 20) +
-                " MiB (use a smaller size or raise the budget)";
-    res.diagnostics.push_back(d);
+                " MiB (use a smaller size or raise the budget)"));
     res.failed = n;
-    return res;
+    return false;
   }
 
-  // Execute in order.
-  std::vector<char> done(n, 0);
-  for (int i : *order) {
-    if (!needed[i]) continue;
+  // ---- execution -------------------------------------------------------------------------
+
+  void execute_node(int i, const DynamicContext& dctx) {
     const Node& node = g.nodes[i];
     Plan& p = plans[i];
     NodeResult& r = res.nodes[i];
     if (!p.ok) {
       ++res.failed;
-      continue;
+      return;
     }
     // However this node ends (run, reused, failed), its inputs have one consumer less.
     AtExit release_inputs{[&] {
@@ -612,56 +696,76 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
       });
     }};
     bool inputs_ready = true;
-    for (int src : p.input_src)
-      if (src >= 0 && !done[src]) inputs_ready = false;
-    for (const auto& vs : p.value_src)
-      if (!done[vs.src]) inputs_ready = false;
+    for_each_source(i, [&](int src) { inputs_ready = inputs_ready && done[src]; });
     if (!inputs_ready) {
       res.diagnostics.push_back(
           node_diag(g, node, "inputs", "not executed: an input node failed", Severity::Note));
       ++res.failed;
-      continue;
+      return;
     }
-    if (const CacheEntry* e = cache_get(r.hash)) {
+    if (const CacheEntry* e = engine.cache_get(r.hash)) {
       r.outputs = e->outputs;
       r.ok = true;
       done[i] = 1;
       ++res.reused;
-      continue;
+      return;
     }
-    const NodeDef& def = *p.def;
-    NodeFn fn = find_node_impl(def.name);
+    NodeFn fn = find_node_impl(p.def->name);
     if (!fn) {
-      res.diagnostics.push_back(node_diag(
-          g, node, "type",
-          !node.custom_def ? "node type '" + node.type + "' has no implementation"
-          : node.custom_def->unavailable.empty()
-              ? "node type '" + node.type + "' is not in the catalog and cannot be executed"
-              : "node type '" + node.type +
-                    "' cannot be executed: " + node.custom_def->unavailable));
+      res.diagnostics.push_back(node_diag(g, node, "type", no_implementation(node)));
       ++res.failed;
-      continue;
+      return;
     }
     std::map<std::string, Value> values;  // connected value inputs, also for the node itself
-    if (!p.value_src.empty()) {
-      // The connected values are known now: resolve the functions with them.
-      for (const auto& vs : p.value_src) {
-        const auto& outs = res.nodes[vs.src].outputs;
-        auto t = node.value_inputs.find(vs.slot);
-        ValueType vt = t == node.value_inputs.end() ? ValueType::Float4 : t->second;
-        values[vs.slot] = vs.out < static_cast<int>(outs.size()) && outs[vs.out]
-                              ? value_of_output(*outs[vs.out], vt)
-                              : zero_value(vt);
-      }
-      DynamicContext ndctx = dctx;
-      ndctx.node_values = &values;
-      std::vector<std::string> ignored;  // already reported at planning
-      ndctx.warnings = &ignored;
-      if (!resolve_params(g, node, def, types.mode[i], ndctx, p.params, res.diagnostics)) {
-        ++res.failed;
-        continue;
-      }
+    if (!resolve_value_inputs(i, dctx, values)) {
+      ++res.failed;
+      return;
     }
+    if (!run_node(i, fn, values)) {
+      ++res.failed;
+      return;
+    }
+    done[i] = 1;
+    ++res.executed;
+    // Without intermediates only what the result keeps is cached: the cache would hold the rest.
+    if (opts.keep_intermediates || kept[i] || uses[i] == 0) engine.cache_put(r.hash, r.outputs);
+  }
+
+  static std::string no_implementation(const Node& node) {
+    if (!node.custom_def) return "node type '" + node.type + "' has no implementation";
+    if (node.custom_def->unavailable.empty())
+      return "node type '" + node.type + "' is not in the catalog and cannot be executed";
+    return "node type '" + node.type + "' cannot be executed: " + node.custom_def->unavailable;
+  }
+
+  // The connected values are known now: the node's functions are resolved again with them.
+  bool resolve_value_inputs(int i, const DynamicContext& dctx,
+                            std::map<std::string, Value>& values) {
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
+    if (p.value_src.empty()) return true;
+    for (const auto& vs : p.value_src) {
+      const auto& outs = res.nodes[vs.src].outputs;
+      auto t = node.value_inputs.find(vs.slot);
+      ValueType vt = t == node.value_inputs.end() ? ValueType::Float4 : t->second;
+      values[vs.slot] = vs.out < static_cast<int>(outs.size()) && outs[vs.out]
+                            ? value_of_output(*outs[vs.out], vt)
+                            : zero_value(vt);
+    }
+    DynamicContext ndctx = dctx;
+    ndctx.node_values = &values;
+    std::vector<std::string> ignored;  // already reported at planning
+    ndctx.warnings = &ignored;
+    return resolve_params(g, node, *p.def, types.mode[i], ndctx, p.params, res.diagnostics);
+  }
+
+  // Runs the implementation on conformed inputs; its results are clamped in 8/16-bit formats.
+  bool run_node(int i, NodeFn fn, const std::map<std::string, Value>& values) {
+    using clock = std::chrono::steady_clock;
+    const Node& node = g.nodes[i];
+    Plan& p = plans[i];
+    const NodeDef& def = *p.def;
+    NodeResult& r = res.nodes[i];
     NodeContext ctx{node,
                     def,
                     opts,
@@ -710,27 +814,24 @@ EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
       d.graph = g.name;
       if (d.node.empty()) d.node = node.id;
       res.diagnostics.push_back(d);
-      ++res.failed;
-      continue;
+      return false;
     } catch (const std::bad_alloc&) {
       res.diagnostics.push_back(node_diag(g, node, "", "out of memory while executing"));
-      ++res.failed;
-      continue;
+      return false;
     } catch (const std::exception& e) {
       res.diagnostics.push_back(node_diag(g, node, "", std::string("internal error: ") + e.what()));
-      ++res.failed;
-      continue;
+      return false;
     }
     r.seconds = std::chrono::duration<double>(clock::now() - t0).count();
     r.outputs = std::move(ctx.outputs);
     r.ok = true;
     r.executed = true;
-    done[i] = 1;
-    ++res.executed;
-    // Without intermediates only what the result keeps is cached: the cache would hold the rest.
-    if (opts.keep_intermediates || kept[i] || uses[i] == 0) cache_put(r.hash, r.outputs);
+    return true;
   }
-  return res;
+};
+
+EvalResult Engine::evaluate(const Graph& g, const EvalOptions& opts) {
+  return Run(*this, g, opts).evaluate();
 }
 
 }  // namespace mm

@@ -98,6 +98,8 @@ class Engine {
   };
   const CacheEntry* cache_get(uint64_t key);
   void cache_put(uint64_t key, const std::vector<ImagePtr>& outputs);
+  // One evaluation, step by step (engine.cpp).
+  struct Run;
 
   const Catalog& catalog_;
   std::unordered_map<uint64_t, CacheEntry> cache_;
