@@ -4,6 +4,7 @@
 namespace mm {
 
 Subcommand catalog_subcommand();
+Subcommand compare_subcommand();
 Subcommand convert_subcommand();
 Subcommand coverage_subcommand();
 Subcommand diff_subcommand();
@@ -20,10 +21,10 @@ Subcommand viz_subcommand();
 
 std::vector<Subcommand> builtin_subcommands() {
   return {
-      catalog_subcommand(),  convert_subcommand(), coverage_subcommand(), diff_subcommand(),
-      generate_subcommand(), info_subcommand(),    prep_subcommand(),     render_subcommand(),
-      report_subcommand(),   serve_subcommand(),   trace_subcommand(),    train_subcommand(),
-      validate_subcommand(), viz_subcommand(),
+      catalog_subcommand(), compare_subcommand(),  convert_subcommand(), coverage_subcommand(),
+      diff_subcommand(),    generate_subcommand(), info_subcommand(),    prep_subcommand(),
+      render_subcommand(),  report_subcommand(),   serve_subcommand(),   trace_subcommand(),
+      train_subcommand(),   validate_subcommand(), viz_subcommand(),
   };
 }
 

@@ -56,8 +56,8 @@ const std::vector<CliOption>& build_table() {
       {{"-s", "--size"},
        "N",
        "output size in pixels, a power of two from 1 to 8192 (default: the graph's, else 512; "
-       "viz: 256)",
-       {"render", "viz", "report", "generate"},
+       "viz: 256; compare: the analysis size, 256)",
+       {"render", "viz", "report", "generate", "compare"},
        [](CliOptions& o, const std::string& v) {
          int64_t n = parse_int_option("--size", v, 1, INT64_MAX);
          if (n > 8192)
@@ -112,11 +112,13 @@ const std::vector<CliOption>& build_table() {
        }},
       {{"--render"},
        "SCENE",
-       "render.png next to the maps: plane (default), sphere or none",
+       "render.png next to the maps: plane (default), sphere, capture (the comparison render of "
+       "inverse generation) or none",
        {"render"},
        [](CliOptions& o, const std::string& v) {
-         if (v != "plane" && v != "sphere" && v != "none")
-           throw UsageError("option --render: '" + v + "' is not one of plane, sphere, none");
+         if (v != "plane" && v != "sphere" && v != "capture" && v != "none")
+           throw UsageError("option --render: '" + v +
+                            "' is not one of plane, sphere, capture, none");
          o.render_scene = v;
        }},
       {{"--render-size"},
@@ -175,6 +177,14 @@ const std::vector<CliOption>& build_table() {
        "print the catalog as JSON",
        {"catalog"},
        [](CliOptions& o, const std::string&) { o.json = true; }},
+      {{"--calibrate"},
+       "DIR",
+       "calibrate the texture distance on the photographs of DIR (scripts/photos.sh)",
+       {"compare"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --calibrate: empty path");
+         o.calibrate = v;
+       }},
       {{"--versions"},
        "",
        "print the older forms (package names, interfaces) each library node answers to, as "

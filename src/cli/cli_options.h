@@ -44,7 +44,8 @@ struct CliOptions {
 
   // catalog
   bool json = false;
-  bool versions = false;  // --versions
+  bool versions = false;      // --versions
+  std::string calibrate;      // compare --calibrate PHOTO_DIR
   std::string contact_sheet;  // --contact-sheet DIR
 
   // diff

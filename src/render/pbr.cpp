@@ -405,6 +405,34 @@ Image render_plane(const MaterialMaps& maps, const RenderOptions& o, ThreadPool&
   });
 }
 
+// The capture setup (docs/render.md): sky radiance kCaptureSky from the whole upper
+// hemisphere (diffuse and split-sum specular), plus a directional key light of irradiance
+// kCaptureKey (on a surface facing it) from azimuth 135 degrees (upper left) and elevation 35.
+constexpr float kCaptureSky = 0.55f;
+constexpr float kCaptureKey = 0.75f;
+constexpr float kCaptureAzimuth = 2.356194f;    // 135 degrees
+constexpr float kCaptureElevation = 0.610865f;  // 35 degrees
+
+Image render_capture(const MaterialMaps& maps, const RenderOptions& o, ThreadPool& pool) {
+  const Prepared p = prepare(maps, o.normal, o.size * o.supersample / o.tiles, pool);
+  const V3 view{0, 0, 1};
+  const V3 key{std::cos(kCaptureElevation) * std::cos(kCaptureAzimuth),
+               std::cos(kCaptureElevation) * std::sin(kCaptureAzimuth),
+               std::sin(kCaptureElevation)};
+  const V3 t{1, 0, 0}, b_up{0, 1, 0}, nz{0, 0, 1};
+  const float tiles = static_cast<float>(o.tiles);
+  return raster(o, pool, [&](float sx, float sy) {
+    const Surface s = sample_surface(p, sx * tiles, sy * tiles);
+    const V3 n = normalize(t * s.n_ts.x + b_up * s.n_ts.y + nz * s.n_ts.z);
+    const float nv = std::max(dot(n, view), 1e-4f);
+    float ea, eb;
+    env_brdf(s.rough, nv, ea, eb);
+    const V3 f0 = lerp(V3{kDielectricF0, kDielectricF0, kDielectricF0}, s.base, s.metal);
+    const V3 sky = (s.base * (1.f - s.metal) + f0 * ea + V3{eb, eb, eb}) * kCaptureSky;
+    return sky + brdf_cos(s, n, view, key) * (kCaptureKey * kPi);
+  });
+}
+
 Image render_sphere(const MaterialMaps& maps, const RenderOptions& o, ThreadPool& pool) {
   const Prepared p = prepare(maps, o.normal, 0, pool);
   const Environment env = make_environment(o.environment, pool);
@@ -473,6 +501,7 @@ std::array<float, 3> sky_radiance(const std::array<float, 3>& d) {
 Image render_material(const MaterialMaps& maps, const RenderOptions& options) {
   validate(options);
   ThreadPool& pool = options.pool ? *options.pool : ThreadPool::global();
+  if (options.scene == Scene::Capture) return render_capture(maps, options, pool);
   return options.scene == Scene::Plane ? render_plane(maps, options, pool)
                                        : render_sphere(maps, options, pool);
 }
@@ -537,7 +566,9 @@ MaterialMaps maps_from_outputs(const Graph& g, const EvalResult& result,
 Scene parse_scene(std::string_view s, const std::string& field) {
   if (s == "plane") return Scene::Plane;
   if (s == "sphere") return Scene::Sphere;
-  throw UserError("", field, "unknown scene '" + std::string(s) + "' (expected plane or sphere)");
+  if (s == "capture") return Scene::Capture;
+  throw UserError("", field,
+                  "unknown scene '" + std::string(s) + "' (expected plane, sphere or capture)");
 }
 
 NormalConvention parse_normal_convention(std::string_view s, const std::string& field) {

@@ -26,7 +26,12 @@ struct MaterialMaps {
   ImagePtr base_color, normal, roughness, metallic, height;
 };
 
-enum class Scene { Plane, Sphere };
+// Plane: a perspective view of the tile lit from the camera (pictures). Sphere: an environment-
+// lit sphere (pictures). Capture: the comparison render of inverse generation, identical for
+// every candidate: the tile seen straight down (orthographic, one texel per pixel area), a soft
+// uniform sky and a low key light, so that height and normals shade it, and no specular
+// highlight inside the frame (the key light's mirror direction leaves the view).
+enum class Scene { Plane, Sphere, Capture };
 
 // Tangent-space normal map convention. DirectX (the Substance default): green points down the
 // image (towards increasing rows). OpenGL: green points up.
