@@ -53,6 +53,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-svg cairo-
 # The OpenAI-compatible client and server: Debian's compiled cpp-httplib (its pkg-config flags
 # give the OpenSSL/zlib/Brotli macros the library was built with; every user must see them).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# Derivative-free parameter optimization (BOBYQA): Debian's NLopt.
+find_package(NLopt REQUIRED)
 
 # Catalog YAML embedded into the library.
 file(GLOB_RECURSE MM_CATALOG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/catalog/*.yaml)
@@ -103,13 +105,15 @@ add_library(mm_dataset STATIC)
 mm_layer(mm_dataset DIRS dataset DEPS mm_sbs mm_compact mm_engine)
 add_library(mm_eval STATIC)
 mm_layer(mm_eval DIRS eval DEPS mm_render)
+add_library(mm_optimize STATIC)
+mm_layer(mm_optimize DIRS optimize DEPS mm_eval LINK NLopt::nlopt)
 add_library(mm_synth STATIC)
 mm_layer(mm_synth DIRS synth DEPS mm_eval mm_viz mm_compact)
 add_library(mm_models STATIC)
 mm_layer(mm_models DIRS models DEPS mm_synth mm_dataset LINK PkgConfig::HTTPLIB)
 # Library services of a whole program: open any supported file, render packages, reports.
 add_library(mm_app STATIC)
-mm_layer(mm_app DIRS app DEPS mm_models mm_dataset mm_sbs mm_viz)
+mm_layer(mm_app DIRS app DEPS mm_models mm_dataset mm_sbs mm_viz mm_optimize)
 
 # The command line (argument parsing and printing over the library), and the executable.
 add_library(mm_cli STATIC)

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libfreetype-dev libgraphviz-dev fonts-dejavu-core
   libcpp-httplib-dev libssl-dev libbrotli-dev python3-lark
+  libnlopt-dev python3-pil
 )
 
 missing=()
