@@ -10,6 +10,8 @@ note: >-
   picks the source pixel under each output pixel centre. Gray mode from a color file uses the
   mean of RGB. No color-space conversion is applied to the loaded values [uncertain].
 mode: {param: colorswitch}
+# it needs an image resource file (docs/constrained_decoding.md)
+generate: no
 inputs: []
 outputs:
   - {name: output, type: variant}

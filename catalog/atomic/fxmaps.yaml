@@ -20,6 +20,8 @@ note: >-
   tilingroi are kept for round trips and not applied. Image inputs inputpattern:1.. are named
   after the pixel processor's input:1.. [uncertain]. Limits: 1,048,576 iterations per Iterate and
   4,194,304 visited elements per execution; beyond them the node fails.
+# its quadtree is not one node definition line (docs/constrained_decoding.md)
+generate: no
 inputs:
   - {name: background, type: variant, primary: true,
      doc: "Image the patterns are drawn over; unconnected: the background colour"}

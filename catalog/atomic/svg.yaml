@@ -15,6 +15,8 @@ note: >-
   big-endian length followed by a zlib stream); such pkg:/// references are not read yet and
   fail with a message. Gray mode uses the mean of RGB.
 mode: {param: colorswitch}
+# it needs an SVG resource file (docs/constrained_decoding.md)
+generate: no
 inputs:
   - {name: background, type: variant, primary: true, doc: "Image drawn under the shapes; unconnected: the background colour"}
 outputs:

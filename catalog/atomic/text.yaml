@@ -16,6 +16,8 @@ note: >-
   file name resolves inside the graph's folder, and otherwise inside the DejaVu font folder.
   Gray mode uses the mean of a colour's RGB.
 mode: {param: colorswitch}
+# in the grammar; not proposed by the embedded model: it needs a font and a text (docs/constrained_decoding.md)
+generate: allowed
 inputs:
   - {name: background, type: variant, primary: true, doc: "Image drawn under the text; unconnected: the background colour"}
 outputs:

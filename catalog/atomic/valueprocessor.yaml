@@ -12,6 +12,8 @@ note: >-
   outside [0, 1] reach their readers at 8/16-bit formats too) and it does not decide the
   gray/colour mode of a variant node it feeds. Eight image inputs (input, input:1 ... input:7), each gray or
   color on its own (port type any).
+# in the grammar; not proposed by the embedded model: its value output needs value connections (docs/constrained_decoding.md)
+generate: allowed
 inputs:
   - {name: input, type: any, primary: true, doc: "Image read by samplers with input index 0"}
   - {name: "input:1", type: any, doc: "Image read by samplers with input index 1"}

@@ -3,6 +3,8 @@ kind: input
 label: Input Color
 category: graph
 doc: A color image input of the graph; when left unbound it outputs its default color.
+# a graph input (docs/constrained_decoding.md)
+generate: no
 inputs: []
 outputs:
   - {name: output, type: color}

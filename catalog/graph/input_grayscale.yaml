@@ -3,6 +3,8 @@ kind: input
 label: Input Grayscale
 category: graph
 doc: A grayscale image input of the graph; when left unbound it outputs its default value.
+# a graph input (docs/constrained_decoding.md)
+generate: no
 inputs: []
 outputs:
   - {name: output, type: gray}

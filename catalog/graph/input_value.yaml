@@ -12,6 +12,8 @@ note: >-
   ints and bools as floats). The parameter's declared type (float, int, bool, vectors) decides
   how the value is converted; strings, gradients and curves are refused. The value type is the
   graph parameter's; the node itself carries only its identifier.
+# a graph input (docs/constrained_decoding.md)
+generate: no
 inputs: []
 outputs:
   - {name: output, type: color, value: true}

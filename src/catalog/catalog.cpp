@@ -38,6 +38,18 @@ std::string_view node_kind_name(NodeKind k) {
   return "?";
 }
 
+std::string_view generate_name(Generate g) {
+  switch (g) {
+    case Generate::Yes:
+      return "yes";
+    case Generate::Allowed:
+      return "allowed";
+    case Generate::No:
+      return "no";
+  }
+  return "?";
+}
+
 std::optional<int> ParamDef::enum_value(std::string_view label) const {
   for (size_t i = 0; i < enum_labels.size(); ++i)
     if (enum_labels[i] == label) return enum_values.empty() ? static_cast<int>(i) : enum_values[i];
@@ -419,6 +431,7 @@ struct Loader {
     if (d.kind == NodeKind::Library && (d.sbs_package.empty() || d.sbs_graph.empty()))
       error("package", "library node needs its sbs:// package and graph identifier", y);
     if (y["note"]) d.implementation_note = y["note"].as<std::string>();
+    parse_generate(y, d);
     if (auto m = y["mode"]) {
       if (m["param"]) d.mode_param = m["param"].as<std::string>();
       if (m["default"]) {
@@ -464,6 +477,24 @@ struct Loader {
           error("inputs." + in.name + ".aliases", "alias '" + a + "' is also an input name", y);
     if (y["versions"]) parse_versions(y["versions"], d);
     return d;
+  }
+
+  // `generate: yes | allowed | no` (catalog.h, Generate). YAML reads a plain yes/no as a bool,
+  // so the field is compared as written.
+  void parse_generate(const YAML::Node& y, NodeDef& d) {
+    if (auto g = y["generate"]) {
+      const std::string s = g.IsScalar() ? g.Scalar() : "";
+      if (s == "yes" || s == "true")
+        d.generate = Generate::Yes;
+      else if (s == "allowed")
+        d.generate = Generate::Allowed;
+      else if (s == "no" || s == "false")
+        d.generate = Generate::No;
+      else
+        error("generate", "generate is yes, allowed or no (got '" + s + "')", g);
+    }
+    if (d.kind == NodeKind::Input && d.generate != Generate::No)
+      error("generate", "a graph input is never generated: it needs `generate: no`", y);
   }
 
   // The `versions:` block of docs/catalog_versions.md; every rule there is checked here.
@@ -745,6 +776,7 @@ std::string catalog_to_json(const Catalog& c) {
       if (!p.common) j["params"].push_back(param_json(p));
     if (!n->mode_param.empty()) j["mode_param"] = n->mode_param;
     if (!n->implementation_note.empty()) j["note"] = n->implementation_note;
+    if (n->generate != Generate::Yes) j["generate"] = generate_name(n->generate);
     nodes.push_back(j);
   }
   out["nodes"] = nodes;

@@ -27,6 +27,26 @@ enum class NodeKind : uint8_t {
 };
 std::string_view node_kind_name(NodeKind k);
 
+// Whether a model may generate nodes of a type: the entry's `generate:` field, the one source of
+// the generable node set for the constraint grammar (synth/grammar.h), the embedded model
+// (models/embedded.h), the prompts and their tests (docs/constrained_decoding.md, "Which types").
+// The rule: a type is generated unless one node definition line cannot make a useful node of it.
+enum class Generate : uint8_t {
+  // `generate: yes` (the default): the grammar offers it and the embedded model proposes it.
+  Yes,
+  // `generate: allowed`: the grammar offers it (a served model may write it and the search
+  // checks and executes it), but the embedded model never proposes it: its output only matters
+  // through value connections, or it needs text the prior cannot sensibly pick (`text`,
+  // `valueprocessor`).
+  Allowed,
+  // `generate: no`: never generated, not in the grammar: the node is not one line (`fxmaps`: its
+  // quadtree), needs a resource file (`bitmap`, `svg`), or is a graph input (every `kind: input`
+  // entry says so; the loader checks it). Outputs are generated in their fixed form
+  // (`output, usage: U, identifier: I, in: {...}`), whatever the field says.
+  No,
+};
+std::string_view generate_name(Generate g);  // "yes", "allowed", "no"
+
 // How inheritable common parameters are resolved (Substance's relativeTo).
 enum class Inherit : uint8_t { Absolute = 0, RelativeToParent = 1, RelativeToInput = 2 };
 
@@ -141,6 +161,7 @@ struct NodeDef {
   std::string unavailable;
   // Older forms of a library graph (docs/catalog_versions.md).
   std::vector<NodeVersion> versions;
+  Generate generate = Generate::Yes;  // `generate:` (see Generate)
   const NodeVersion* find_version(std::string_view id) const;
 
   const ParamDef* find_param(std::string_view name) const;

@@ -33,9 +33,11 @@ namespace {
 constexpr double kUniformShare = 0.02;
 // Past this many nodes only outputs (and their feeders) are proposed: the search allows 128.
 constexpr int kSoftNodeCap = 96;
-// Types never proposed: they need a resource, an FX-map tree or a value connection to be useful,
-// or are graph inputs.
-const std::set<std::string> kExcluded = {"fxmaps", "bitmap", "svg", "text", "valueprocessor"};
+// The catalog types the model proposes: atomic and library types whose catalog `generate:` is
+// `yes` (docs/constrained_decoding.md); outputs are the output token.
+bool proposed_type(const NodeDef& d) {
+  return (d.kind == NodeKind::Atomic || d.kind == NodeKind::Library) && d.generate == Generate::Yes;
+}
 
 struct Row {
   std::unordered_map<std::string, int64_t> c;
@@ -205,8 +207,7 @@ struct Step {
   }
 
   bool proposable(const NodeDef* d) const {
-    if (!d || (d->kind != NodeKind::Atomic && d->kind != NodeKind::Library)) return false;
-    if (kExcluded.count(d->name)) return false;
+    if (!d || !proposed_type(*d)) return false;
     if (sources.empty())
       for (const PortDef& p : d->inputs)
         if (p.required) return false;
@@ -500,8 +501,7 @@ EmbeddedModel::EmbeddedModel(EmbeddedStats stats, std::string name, const Catalo
   }
   std::vector<const NodeDef*> defs;
   for (const auto& d : catalog.nodes())
-    if ((d->kind == NodeKind::Atomic || d->kind == NodeKind::Library) && !kExcluded.count(d->name))
-      defs.push_back(d.get());
+    if (proposed_type(*d)) defs.push_back(d.get());
   std::sort(defs.begin(), defs.end(), [](auto* a, auto* b) { return a->name < b->name; });
   for (const NodeDef* d : defs) {
     impl->vocab.push_back(d->name);

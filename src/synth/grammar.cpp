@@ -282,9 +282,10 @@ GrammarExpr param_expr(const ParamDef& p, bool functions) {
   return seq({lit(compact::quote(p.name) + ": "), value_expr(p, functions)});
 }
 
-bool usable_type(const NodeDef& d) {
-  if (d.kind == NodeKind::Input || d.kind == NodeKind::Output) return false;
-  return d.name != "fxmaps" && d.name != "bitmap" && d.name != "svg";
+// The catalog types the grammar offers by name: those a model may generate (the catalog's
+// `generate:` field, not `no`); outputs have their own fixed form.
+bool offered_type(const NodeDef& d) {
+  return d.generate != Generate::No && d.kind != NodeKind::Output;
 }
 
 std::string identifier_of_usage(const std::string& u) {
@@ -380,7 +381,7 @@ Grammar build_node_grammar(const Graph& so_far, const Catalog& catalog,
   for (const auto& dp : catalog.nodes()) {
     const NodeDef& d = *dp;
     if (!wanted.empty() && !wanted.count(d.name)) continue;
-    if (!usable_type(d)) continue;
+    if (!offered_type(d)) continue;
     const bool required_input =
         std::any_of(d.inputs.begin(), d.inputs.end(), [](const PortDef& p) { return p.required; });
     if (required_input && !have_src) continue;

@@ -48,11 +48,10 @@ std::string fresh_node_id(const Graph& g);
 // Whether g has output nodes for baseColor, normal, roughness, metallic and height.
 bool graph_has_pbr_outputs(const Graph& g);
 
-// The grammar of the next node of `so_far`. Types offered: every catalog type except graph
-// inputs, FX-maps (their quadtree is not one line) and bitmap/SVG (they need resource files);
-// types with a required input only once the graph has a node; `output` only for a PBR usage the
-// graph still lacks, in the fixed form "output, usage: U, identifier: I, in: {inputNodeOutput:
-// SRC}".
+// The grammar of the next node of `so_far`. Types offered: every catalog type a model may
+// generate (NodeDef::generate other than `no`: not graph inputs, FX-maps, bitmap or SVG); types
+// with a required input only once the graph has a node; `output` only for a PBR usage the graph
+// still lacks, in the fixed form "output, usage: U, identifier: I, in: {inputNodeOutput: SRC}".
 Grammar build_node_grammar(const Graph& so_far, const Catalog& catalog = Catalog::builtin(),
                            const NodeGrammarOptions& options = {});
 

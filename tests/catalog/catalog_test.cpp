@@ -63,6 +63,35 @@ TEST(Catalog, CollectsAllErrors) {
   }
 }
 
+// `generate:` (catalog.h, Generate): the one source of the generable node set.
+TEST(Catalog, GenerateField) {
+  const Catalog& c = Catalog::builtin();
+  for (const auto& n : c.nodes())
+    if (n->kind == NodeKind::Input) EXPECT_EQ(n->generate, Generate::No) << n->name;
+  EXPECT_EQ(c.find("blend")->generate, Generate::Yes);  // the default
+  Catalog ok = Catalog::from_yaml({{"ok.yaml", R"(
+- {name: a, kind: atomic, filter: a, doc: x, generate: no}
+- {name: b, kind: atomic, filter: b, doc: x, generate: allowed}
+- {name: c, kind: atomic, filter: c, doc: x, generate: yes}
+- {name: d, kind: input, doc: x, generate: no}
+)"}});
+  EXPECT_EQ(ok.find("a")->generate, Generate::No);
+  EXPECT_EQ(ok.find("b")->generate, Generate::Allowed);
+  EXPECT_EQ(ok.find("c")->generate, Generate::Yes);
+  EXPECT_NE(catalog_to_json(ok).find("\"generate\": \"allowed\""), std::string::npos);
+  try {
+    Catalog::from_yaml({{"bad.yaml", R"(
+- {name: a, kind: atomic, filter: a, doc: x, generate: maybe}
+- {name: i, kind: input, doc: y}
+)"}});
+    FAIL() << "expected an error";
+  } catch (const UserError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("generate is yes, allowed or no (got 'maybe')"), std::string::npos) << m;
+    EXPECT_NE(m.find("a graph input is never generated"), std::string::npos) << m;
+  }
+}
+
 TEST(Catalog, MalformedYamlIsAnError) {
   EXPECT_THROW(Catalog::from_yaml({{"x.yaml", "name: [unclosed"}}), UserError);
 }

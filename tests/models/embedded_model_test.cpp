@@ -194,6 +194,23 @@ TEST(EmbeddedModel, TemperatureZeroPicksTheMode) {
   }
 }
 
+// The model proposes exactly the atomic and library types the catalog marks `generate: yes`
+// (each keeps a share of the base distribution), plus outputs; never the others.
+TEST(EmbeddedModel, ProposesTheCatalogsProposedTypes) {
+  EmbeddedModel m(toy_stats(), "test");
+  Graph g = read_compact_graph(kGraphA);
+  g.nodes.resize(1);
+  std::set<std::string> proposed, want{"output"};
+  for (auto& [t, p] : m.type_distribution(context_of(g))) proposed.insert(t);
+  for (const auto& d : Catalog::builtin().nodes())
+    if ((d->kind == NodeKind::Atomic || d->kind == NodeKind::Library) &&
+        d->generate == Generate::Yes)
+      want.insert(d->name);
+  EXPECT_EQ(proposed, want);
+  for (const char* never : {"fxmaps", "bitmap", "svg", "text", "valueprocessor", "input_color"})
+    EXPECT_FALSE(proposed.count(never)) << never;
+}
+
 // Generates greedily (first candidate that reads, validates and executes at 64²) the way a
 // search without backtracking would, checking every candidate against the constraints.
 struct GreedyRun {

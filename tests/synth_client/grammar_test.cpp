@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compact/compact.h"
+#include "compact/compact_text.h"
 #include "core/file_util.h"
 #include "support/run_cli.h"
 #include "synth/grammar.h"
@@ -39,7 +40,8 @@ std::string node_text(const Node& n) {
 // A node the grammar is meant to produce (the one-line subset it covers).
 bool in_grammar_subset(const Node& n) {
   if (n.fxmap || !n.value_inputs.empty() || !n.comment.empty() || n.custom_def) return false;
-  if (n.type == "bitmap" || n.type == "svg" || n.type == "fxmaps") return false;
+  const NodeDef* d = Catalog::builtin().find(n.type);
+  if (d && d->generate == Generate::No) return false;  // the catalog's never-generated types
   if (n.type == "output") {
     for (const auto& [k, p] : n.params)
       if (k != "usage" && k != "identifier") return false;
@@ -352,6 +354,39 @@ TEST(NodeGrammar, FreshIdAndEnd) {
   EXPECT_NE(gb.find("\"perlin_noise\""), std::string::npos);
   EXPECT_EQ(gb.find("out ::="), std::string::npos);
   EXPECT_THROW(build_node_grammar(g, Catalog::builtin(), {.fresh_id = "n1"}), UserError);
+}
+
+// The type names a grammar offers: the literal that starts each type rule (t0, t1, ...).
+std::set<std::string> offered_types(const Grammar& g) {
+  std::set<std::string> out;
+  for (const auto& [name, e] : g.rules) {
+    if (name.size() < 2 || name[0] != 't' || !std::isdigit(static_cast<unsigned char>(name[1])))
+      continue;
+    const GrammarExpr& first = e.kind == GrammarExpr::Kind::Seq ? e.items.at(0) : e;
+    EXPECT_EQ(first.kind, GrammarExpr::Kind::Literal) << name;
+    out.insert(first.text);
+  }
+  return out;
+}
+
+// The grammar offers exactly the catalog types a model may generate (`generate:` other than
+// no; outputs have their own rule), those with a required input once the graph has a node.
+TEST(NodeGrammar, OffersTheCatalogsGenerableTypes) {
+  std::set<std::string> empty_graph, with_nodes;
+  for (const auto& d : Catalog::builtin().nodes()) {
+    if (d->generate == Generate::No || d->kind == NodeKind::Output) continue;
+    const std::string lit = compact::quote(d->name);
+    with_nodes.insert(lit);
+    if (std::none_of(d->inputs.begin(), d->inputs.end(),
+                     [](const PortDef& p) { return p.required; }))
+      empty_graph.insert(lit);
+  }
+  EXPECT_EQ(offered_types(build_node_grammar(Graph{})), empty_graph);
+  Graph bw = load("examples/brick_wall.yaml");
+  bw.nodes.resize(3);
+  EXPECT_EQ(offered_types(build_node_grammar(bw)), with_nodes);
+  for (const char* never : {"fxmaps", "bitmap", "svg", "input_color"})
+    EXPECT_FALSE(with_nodes.count(never)) << never;
 }
 
 // Every node of real materials, in the context of the nodes before it, is in the language of
