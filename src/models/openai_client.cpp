@@ -5,13 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <mutex>
 #include <thread>
 
 #include "core/diagnostic.h"
 #include "core/hash.h"
 #include "models/http.h"
-#include "synth/grammar.h"
 
 namespace mm {
 
@@ -82,7 +82,6 @@ OpenAIClient::OpenAIClient(OpenAIClientOptions options) : o_(std::move(options))
     throw UserError("", "server", "server URL '" + o_.base_url + "' has no host");
   if (o_.max_in_flight < 1) o_.max_in_flight = 1;
   if (o_.max_retries < 0) o_.max_retries = 0;
-  if (!o_.catalog) o_.catalog = &Catalog::builtin();
 }
 
 std::string OpenAIClient::name() const {
@@ -97,14 +96,30 @@ std::string OpenAIClient::endpoint(const GenerationContext& ctx) const {
   return path_prefix_ + (completions_for(ctx) ? "/v1/completions" : "/v1/chat/completions");
 }
 
+PromptParts OpenAIClient::prompt_parts(const GenerationContext& ctx) const {
+  PromptParts p;
+  p.completion = completions_for(ctx);
+  p.messages = !p.completion;
+  p.grammar = o_.constrained && o_.flavour != ServerFlavour::OpenAI && ctx.graph;
+  return p;
+}
+
 json OpenAIClient::request_body(const GenerationContext& ctx, const SampleOptions& options, int n,
                                 uint64_t seed) const {
+  const PromptParts parts = prompt_parts(ctx);
+  const ModelPrompt& prompt = ctx.prompt;
+  if ((parts.messages && prompt.messages.is_null()) ||
+      (parts.completion && prompt.completion.empty()) ||
+      (parts.grammar && prompt.grammar_gbnf.empty()))
+    throw InternalError(
+        "OpenAIClient: the step's prompt lacks a part the client sends (build it with "
+        "build_model_prompt, synth/prompt.h)");
   json body;
   if (!o_.model_name.empty()) body["model"] = o_.model_name;
-  if (completions_for(ctx))
-    body["prompt"] = build_prompt_text(ctx, *o_.catalog);
+  if (parts.completion)
+    body["prompt"] = prompt.completion;
   else
-    body["messages"] = build_prompt_messages(ctx, *o_.catalog, o_.prompt);
+    body["messages"] = prompt.messages;
   body["n"] = n;
   body["temperature"] = options.temperature;
   body["top_p"] = options.top_p;
@@ -113,10 +128,8 @@ json OpenAIClient::request_body(const GenerationContext& ctx, const SampleOption
   // search seed into a non-negative int32 so every server accepts it.
   body["seed"] = static_cast<int64_t>((seed ^ (seed >> 32)) & 0x7fffffffu);
   if (!o_.stop.empty()) body["stop"] = o_.stop;
-  if (o_.constrained && o_.flavour != ServerFlavour::OpenAI && ctx.graph) {
-    const std::string gbnf = !ctx.grammar_gbnf.empty()
-                                 ? ctx.grammar_gbnf
-                                 : build_node_grammar(*ctx.graph, *o_.catalog).to_gbnf();
+  if (parts.grammar) {
+    const std::string& gbnf = prompt.grammar_gbnf;
     switch (o_.flavour) {
       case ServerFlavour::LlamaCpp:
         body["grammar"] = gbnf;
@@ -241,6 +254,7 @@ std::vector<Candidate> OpenAIClient::next_nodes(const GenerationContext& ctx,
   const double read_timeout = std::min(o_.read_timeout_seconds, options.timeout_seconds);
   std::vector<std::vector<Candidate>> results(requests);
   std::vector<std::string> errors(requests);
+  std::vector<std::exception_ptr> internal(requests);  // rethrown after the join
   std::atomic<int> next{0};
   auto worker = [&] {
     for (int i = next++; i < requests; i = next++) {
@@ -248,6 +262,8 @@ std::vector<Candidate> OpenAIClient::next_nodes(const GenerationContext& ctx,
         results[i] = run_request(path, bodies[i], seeds[i], i, read_timeout);
       } catch (const UserError& e) {
         errors[i] = e.diagnostic().message;
+      } catch (const InternalError&) {
+        internal[i] = std::current_exception();
       } catch (const std::exception& e) {
         errors[i] = std::string("client error: ") + e.what();
       }
@@ -258,6 +274,8 @@ std::vector<Candidate> OpenAIClient::next_nodes(const GenerationContext& ctx,
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  for (const auto& e : internal)
+    if (e) std::rethrow_exception(e);
 
   std::vector<Candidate> out;
   std::string first_error;

@@ -1,17 +1,18 @@
 #pragma once
 // A Model backed by any OpenAI-compatible server (vLLM, SGLang, llama.cpp server, Ollama, hosted
-// APIs): the prompt of synth/prompt.h to /v1/chat/completions (or, for text mode without a
-// target, optionally /v1/completions), n samples over several requests in flight, the step's
-// node grammar in the server's own field (docs/constrained_decoding.md), bounded retries with
-// exponential backoff and deterministic jitter. A server that keeps failing gives a UserError
-// naming its URL and what it returned; garbage text is returned as candidates (the search
-// rejects it).
+// APIs): it transports the step's prompt that synth built (GenerationContext::prompt: the chat
+// messages for /v1/chat/completions or, for text mode without a target, optionally the string
+// for /v1/completions; the node grammar in the server's own field, docs/constrained_decoding.md)
+// as n samples over several requests in flight, with bounded retries, exponential backoff and
+// deterministic jitter. It builds no prompt itself: prompt_parts says which parts it sends. A
+// server that keeps failing gives a UserError naming its URL and what it returned; garbage text
+// is returned as candidates (the search rejects it).
 #include <string>
 #include <vector>
 
-#include "catalog/catalog.h"
+#include <nlohmann/json.hpp>
+
 #include "synth/model.h"
-#include "synth/prompt.h"
 
 namespace mm {
 
@@ -33,8 +34,6 @@ struct OpenAIClientOptions {
   double backoff_seconds = 0.5;       // base delay, doubled per retry, capped
   double max_backoff_seconds = 8;
   int max_in_flight = 4;  // concurrent requests for one next_nodes call
-  PromptOptions prompt;
-  const Catalog* catalog = &Catalog::builtin();
 };
 
 class OpenAIClient : public Model {
@@ -43,8 +42,12 @@ class OpenAIClient : public Model {
   std::vector<Candidate> next_nodes(const GenerationContext& ctx,
                                     const SampleOptions& options) override;
   std::string name() const override;
+  // The chat messages, or the completion string (use_completions, text mode without a target),
+  // and the grammar when constrained for a flavour that takes one.
+  PromptParts prompt_parts(const GenerationContext& ctx) const override;
 
-  // The JSON body of one request (for tests and docs): `n` samples with `seed`.
+  // The JSON body of one request (for tests and docs): `n` samples with `seed`. Throws
+  // InternalError when ctx.prompt lacks a part prompt_parts asks for (nobody built it).
   nlohmann::json request_body(const GenerationContext& ctx, const SampleOptions& options, int n,
                               uint64_t seed) const;
   // "/v1/chat/completions" or "/v1/completions" under the base URL's path.

@@ -162,7 +162,7 @@ std::pair<int, json> OpenAIServer::handle(const std::string& body, bool chat) {
   ParsedPrompt prompt;
   SampleOptions so;
   std::vector<std::string> stops;
-  std::string grammar;
+  std::string grammar, prompt_text;
   try {
     so.n = static_cast<int>(int_field(req, "n", 1, 1, o_.max_n));
     so.temperature = number_field(req, "temperature", 0.8, 0, 2);
@@ -185,7 +185,8 @@ std::pair<int, json> OpenAIServer::handle(const std::string& body, bool chat) {
         json p = req["prompt"];
         if (p.is_array() && p.size() == 1) p = p[0];
         if (!p.is_string()) throw BadRequest{"prompt", "'prompt' must be a string"};
-        prompt = parse_prompt_text(p.get<std::string>(), *o_.catalog);
+        prompt_text = p.get<std::string>();
+        prompt = parse_prompt_text(prompt_text, *o_.catalog);
       }
     } catch (const UserError& e) {
       throw BadRequest{field, "not a " + std::string(kPromptVersion) + " prompt: " + e.what()};
@@ -195,7 +196,12 @@ std::pair<int, json> OpenAIServer::handle(const std::string& body, bool chat) {
   }
 
   GenerationContext ctx = prompt.context();
-  ctx.grammar_gbnf = grammar;
+  // The prompt as received, for a served model that sends it on (transport, not rebuilt).
+  if (chat)
+    ctx.prompt.messages = req["messages"];
+  else
+    ctx.prompt.completion = prompt_text;
+  ctx.prompt.grammar_gbnf = grammar;
   std::vector<Candidate> cands;
   try {
     std::lock_guard<std::mutex> lock(model_mutex_);

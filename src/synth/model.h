@@ -4,11 +4,16 @@
 // and proposes candidates for the next node: the CompactSBS text of one node definition
 // ("- {id: ..., type: ...}"), or the end-of-graph marker. The search (synth/search.h) parses,
 // checks, repairs and executes every candidate; a model never needs to be right, only useful.
+// A model that sends the prompt elsewhere (a server) asks for its parts (prompt_parts): synth
+// builds them once per step and the model only transports them.
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/image.h"
 #include "graph/graph.h"
@@ -39,13 +44,27 @@ struct NodeState {
   std::shared_ptr<const std::string> preview_uri;
 };
 
+// The parts of a step's prompt a model sends somewhere (Model::prompt_parts). Synth builds them
+// once per step (synth/prompt.h, build_model_prompt); a backend only transports them.
+struct PromptParts {
+  bool messages = false;    // the chat messages (build_prompt_messages)
+  bool completion = false;  // the prompt as one string for /v1/completions (build_prompt_text)
+  bool grammar = false;     // the step's node grammar as GBNF (synth/grammar.h)
+};
+
+// What synth built of the step's prompt for the model: the parts it asked for.
+struct ModelPrompt {
+  nlohmann::json messages;   // [system, user] chat messages; null when not asked for
+  std::string completion;    // empty when not asked for
+  std::string grammar_gbnf;  // the constraint for servers that take one; empty: unconstrained
+};
+
 struct GenerationContext {
   PromptMode mode = PromptMode::Text;
   const Image* target = nullptr;  // 512² render of the target material (inverse generation)
   const Graph* graph = nullptr;   // the graph so far: header (name, exposed params) and nodes
   std::vector<NodeState> nodes;   // one per node of *graph, in the same order
-  // Constraint text for servers that accept one (synth/grammar.h), empty when unconstrained.
-  std::string grammar_gbnf;
+  ModelPrompt prompt;             // the parts of the prompt the model asked for
 };
 
 struct SampleOptions {
@@ -70,6 +89,9 @@ class Model {
   virtual std::vector<Candidate> next_nodes(const GenerationContext& ctx,
                                             const SampleOptions& options) = 0;
   virtual std::string name() const = 0;
+  // The prompt parts the model sends for `ctx` (filled into ctx.prompt before next_nodes); an
+  // in-process model reads the context itself and asks for none.
+  virtual PromptParts prompt_parts(const GenerationContext& ctx) const { return {}; }
 };
 
 }  // namespace mm

@@ -7,6 +7,7 @@
 #include "core/diagnostic.h"
 #include "graph/validate.h"
 #include "io/image_io.h"
+#include "synth/grammar.h"
 #include "viz/graph_picture.h"
 #include "viz/layout.h"
 
@@ -251,6 +252,14 @@ std::string build_prompt_text(const GenerationContext& ctx, const Catalog& catal
                     "can use /v1/completions (use the chat API for mixed, graph or a target)");
   return prompt_system_text(ctx.mode) + "\n\n" + kGraphText + "\n" +
          write_compact_graph(*ctx.graph, catalog) + kNextText + "\n";
+}
+
+void build_model_prompt(GenerationContext& ctx, const PromptParts& parts, const Catalog& catalog,
+                        const PromptOptions& options) {
+  check_context(ctx);
+  if (parts.messages) ctx.prompt.messages = build_prompt_messages(ctx, catalog, options);
+  if (parts.completion) ctx.prompt.completion = build_prompt_text(ctx, catalog);
+  if (parts.grammar) ctx.prompt.grammar_gbnf = build_node_grammar(*ctx.graph, catalog).to_gbnf();
 }
 
 GenerationContext ParsedPrompt::context() const {

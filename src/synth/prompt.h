@@ -1,7 +1,8 @@
 #pragma once
 // Prompts of node-by-node synthesis as OpenAI-compatible chat messages (docs/prompts.md): one
-// builder for the three conditionings (text, mixed, graph), used by the client at inference and
-// by the dataset export for training, so a fine-tuned model sees the layout it was trained on.
+// builder for the three conditionings (text, mixed, graph), used by the search for the models
+// that send prompts (build_model_prompt) and by the dataset export for training, so a
+// fine-tuned model sees the layout it was trained on.
 // The inverse (parse_prompt) lets `multimat serve` hand a GenerationContext to any Model.
 #include <optional>
 #include <string>
@@ -40,6 +41,14 @@ nlohmann::json build_training_example(const GenerationContext& ctx, const std::s
 // target only; UserError otherwise). The answer follows the final "Next node:\n".
 std::string build_prompt_text(const GenerationContext& ctx,
                               const Catalog& catalog = Catalog::builtin());
+
+// Fills ctx.prompt with the parts a model asks for (Model::prompt_parts), each built once: the
+// chat messages, the completion string (as build_prompt_text), the GBNF of the step's node
+// grammar (build_node_grammar of ctx.graph with its defaults). The search calls it at every
+// step; a backend sends what it finds there.
+void build_model_prompt(GenerationContext& ctx, const PromptParts& parts,
+                        const Catalog& catalog = Catalog::builtin(),
+                        const PromptOptions& options = {});
 
 // Graph mode's picture of ctx.graph as PNG bytes: node boxes with the NodeStates' previews and
 // gray/colour ports, within `max_tokens` vision tokens (drawn at every step of a search).

@@ -189,7 +189,6 @@ class Search {
         ns.preview.reset();
         ns.preview_uri.reset();
       }
-    if (o_.grammar) ctx.grammar_gbnf = o_.grammar(ctx);
     SampleOptions so;
     so.n = n;
     so.temperature = o_.temperature;
@@ -198,6 +197,7 @@ class Search {
     const int step = stats_.model_calls++;
     auto t = Clock::now();
     try {
+      build_model_prompt(ctx, model_.prompt_parts(ctx), cat_, o_.prompt);
       auto c = model_.next_nodes(ctx, so);
       model_seconds = since(t);
       stats_.model_seconds += model_seconds;

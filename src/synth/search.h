@@ -15,6 +15,7 @@
 #include "engine/engine.h"
 #include "graph/graph.h"
 #include "synth/model.h"
+#include "synth/prompt.h"
 #include "synth/search_log.h"
 
 namespace mm {
@@ -49,8 +50,9 @@ struct SearchOptions {
   std::string graph_name = "generated";
   SearchLog* log = nullptr;                             // every attempt, backtrack and the summary
   std::function<void(const SearchProgress&)> progress;  // after every model call
-  // Constraint text for the model (synth/grammar.h) given the context; empty function: none.
-  std::function<std::string(const GenerationContext&)> grammar;
+  // How the prompt parts a model asks for are built (Model::prompt_parts: the search builds
+  // them once per step, the step's node grammar among them, synth/prompt.h build_model_prompt).
+  PromptOptions prompt;
 };
 
 struct SearchStats {

@@ -18,6 +18,7 @@
 #include "models/openai_server.h"
 #include "support/test_images.h"
 #include "synth/grammar.h"
+#include "synth/prompt.h"
 #include "synth_client/prompt_fixture.h"
 
 namespace mm {
@@ -39,7 +40,7 @@ class EchoModel : public Model {
     last_mode = ctx.mode;
     last_nodes = ctx.graph ? ctx.graph->nodes.size() : 0;
     last_target = ctx.target != nullptr;
-    last_grammar = ctx.grammar_gbnf;
+    last_grammar = ctx.prompt.grammar_gbnf;
     last_temperature = o.temperature;
     last_top_p = o.top_p;
     last_seed = o.seed;
@@ -69,6 +70,18 @@ Scene make_scene() {
       [](int) { return false; });
 }
 
+// The context with the prompt parts `client` sends, built as the search builds them.
+GenerationContext prompted(const Model& client, GenerationContext ctx) {
+  build_model_prompt(ctx, client.prompt_parts(ctx));
+  return ctx;
+}
+
+// The context with the chat messages and the grammar built (what any chat client sends).
+GenerationContext with_chat_prompt(GenerationContext ctx) {
+  build_model_prompt(ctx, {.messages = true, .grammar = true});
+  return ctx;
+}
+
 OpenAIClientOptions fast_client(const std::string& url) {
   OpenAIClientOptions o;
   o.base_url = url;
@@ -95,7 +108,7 @@ TEST(ClientServer, ThreeModesOverHttp) {
     so.n = 3;
     so.seed = 40;
     so.temperature = 0.5;
-    const auto cands = client.next_nodes(scene.ctx(mode, true), so);
+    const auto cands = client.next_nodes(prompted(client, scene.ctx(mode, true)), so);
     ASSERT_EQ(cands.size(), 3u) << prompt_mode_name(mode);
     EXPECT_EQ(model.last_mode, mode);
     EXPECT_EQ(model.last_nodes, 5u);
@@ -124,7 +137,8 @@ TEST(ClientServer, ThreeModesOverHttp) {
   SampleOptions so;
   so.n = 2;
   so.seed = 7;
-  const auto cands = completions.next_nodes(scene.ctx(PromptMode::Text, false), so);
+  const auto cands =
+      completions.next_nodes(prompted(completions, scene.ctx(PromptMode::Text, false)), so);
   ASSERT_EQ(cands.size(), 2u);
   EXPECT_EQ(cands[1].text, "- {id: n1, type: uniform, comment: s7i1}");
   EXPECT_EQ(model.last_mode, PromptMode::Text);
@@ -247,7 +261,7 @@ std::string expect_user_error(OpenAIClient& c, const GenerationContext& ctx,
 
 TEST(ClientFaults, RetriesThenNamesTheServer) {
   const Scene scene = make_scene();
-  const auto ctx = scene.ctx(PromptMode::Text, false);
+  const auto ctx = with_chat_prompt(scene.ctx(PromptMode::Text, false));
   SampleOptions so;
   {  // Always 500: 1 + max_retries attempts, then a UserError naming the URL and the status.
     FaultServer fs([](int, const httplib::Request&, httplib::Response& r) {
@@ -304,7 +318,7 @@ TEST(ClientFaults, RetriesThenNamesTheServer) {
 
 TEST(ClientFaults, TimeoutMalformedTruncatedMissingFields) {
   const Scene scene = make_scene();
-  const auto ctx = scene.ctx(PromptMode::Text, false);
+  const auto ctx = with_chat_prompt(scene.ctx(PromptMode::Text, false));
   SampleOptions so;
   {  // A server slower than the read timeout.
     FaultServer fs([](int, const httplib::Request&, httplib::Response& r) {
@@ -373,7 +387,7 @@ TEST(ClientFaults, TimeoutMalformedTruncatedMissingFields) {
 
 TEST(ClientFaults, FlavourFieldsKeyInFlightAndBackoff) {
   const Scene scene = make_scene();
-  const auto ctx = scene.ctx(PromptMode::Text, false);
+  const auto ctx = with_chat_prompt(scene.ctx(PromptMode::Text, false));
   SampleOptions so;
   so.n = 4;
   setenv("MM_TEST_API_KEY", "sekret", 1);
@@ -446,7 +460,7 @@ TEST(ClientServer, EmbeddedModelOverHttp) {
   SampleOptions so;
   so.n = 4;
   for (PromptMode mode : {PromptMode::Text, PromptMode::Mixed}) {
-    const auto cands = client.next_nodes(scene.ctx(mode, false), so);
+    const auto cands = client.next_nodes(prompted(client, scene.ctx(mode, false)), so);
     ASSERT_FALSE(cands.empty());
     int parsed = 0;
     for (const auto& c : cands) {
