@@ -79,6 +79,10 @@ struct SampleOptions {
 struct Candidate {
   std::string text;    // one node definition, or kEndOfGraph
   double logprob = 0;  // the model's log probability when it reports one (0: unknown)
+  // The node itself when the model built it (in-process models): `text` is then its
+  // write_compact_node line (without the newline), and the search takes the node instead of
+  // reading the text again.
+  std::optional<Node> node;
 };
 
 class Model {

@@ -4,10 +4,6 @@
 #include <optional>
 #include <set>
 
-#include <yaml-cpp/yaml.h>
-
-#include "compact/compact.h"
-
 namespace mm {
 
 const char* repair_kind_name(RepairKind k) {
@@ -53,34 +49,11 @@ std::optional<PortType> source_type(const Graph& graph, const GraphTypes& types,
 
 }  // namespace
 
-Node read_node_repairing(std::string_view text, std::vector<RepairRecord>& records,
-                         const Catalog& catalog) {
-  std::string current(text);
-  // Each round drops one parameter, so this ends after at most as many rounds as parameters.
-  for (int round = 0;; ++round) {
-    try {
-      return read_compact_node(current, catalog);
-    } catch (const UserError& e) {
-      const std::string& field = e.diagnostic().field;
-      if (field.rfind("params.", 0) != 0 || round > 256) throw;
-      const std::string name = field.substr(7);
-      YAML::Node doc;
-      try {
-        doc = YAML::Load(current);
-      } catch (const YAML::Exception&) {
-        throw e;
-      }
-      YAML::Node item = doc.IsSequence() && doc.size() > 0 ? doc[0] : doc;
-      if (!item.IsMap() || !item["params"] || !item["params"].IsMap() || !item["params"][name])
-        throw;
-      item["params"].remove(name);
-      if (item["params"].size() == 0) item.remove("params");
-      YAML::Emitter out;
-      out << YAML::Flow << item;
-      records.push_back({RepairKind::DropParam, field, e.diagnostic().message, {}});
-      current = out.c_str();
-    }
-  }
+std::vector<RepairRecord> refused_param_records(const std::vector<Diagnostic>& refused) {
+  std::vector<RepairRecord> out;
+  for (const Diagnostic& d : refused)
+    out.push_back({RepairKind::DropParam, d.field, d.message, {}});
+  return out;
 }
 
 RepairResult repair_node(const Graph& graph, const GraphTypes& types, Node node,

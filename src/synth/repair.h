@@ -1,10 +1,10 @@
 #pragma once
-// Automatic repair of a generated node before it is rejected (docs/synthesis.md, "Repair"):
-// parameters the node type does not have (or whose value has the wrong shape) are dropped, a
-// colour output feeding a grayscale input gets a Grayscale Conversion node in between, a
-// grayscale output feeding a colour input a Gradient Map node (no keys: a gray-to-colour copy).
+// Automatic repair of a generated node before it is rejected (docs/synthesis.md, "Repair"), on
+// the IR: parameters the node type does not have (or whose value has the wrong shape) are
+// deleted, a colour output feeding a grayscale input gets a Grayscale Conversion node in
+// between, a grayscale output feeding a colour input a Gradient Map node (no keys: a
+// gray-to-colour copy). The writer prints the result.
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "catalog/catalog.h"
@@ -33,11 +33,9 @@ struct RepairResult {
   bool repaired_by_conversion() const;
 };
 
-// Reads one node definition (CompactSBS, as read_compact_node), first dropping the parameters
-// the reader refuses: names the node type lacks and values it cannot read. Each drop appends a
-// DropParam record. Throws the reader's UserError for anything else (syntax, unknown type...).
-Node read_node_repairing(std::string_view text, std::vector<RepairRecord>& records,
-                         const Catalog& catalog = Catalog::builtin());
+// The DropParam records of the parameters a lenient read left out (ModelNode::refused of
+// synth/node_reader.h): deletions made while reading, before repair_node sees the node.
+std::vector<RepairRecord> refused_param_records(const std::vector<Diagnostic>& refused);
 
 // Repairs `node`, about to be appended to `graph` (whose resolved types are `types`, from
 // infer_types(graph)). Inserted ids are `<node>_<slot>_gray` / `<node>_<slot>_color` (with a

@@ -90,7 +90,10 @@ struct SearchResult {
 };
 
 // Runs the search. `engine` (null: a private one) is reused so that repeated runs share its
-// cache. Throws UserError only for bad options; a model that fails is a failed result.
+// cache. Throws UserError only for bad options; a model that fails (a UserError from the
+// model) is a failed result, and bad model output and graphs that do not check or execute are
+// rejections. Anything else thrown inside a step (an InternalError: a bug, not the model's)
+// propagates.
 SearchResult run_search(Model& model, const SearchOptions& options, Engine* engine = nullptr,
                         const Catalog& catalog = Catalog::builtin());
 

@@ -4,6 +4,7 @@
 
 #include "compact/compact.h"
 #include "graph/validate.h"
+#include "synth/node_reader.h"
 
 namespace mm {
 namespace {
@@ -30,10 +31,18 @@ void expect_valid_after(Graph g, const RepairResult& r) {
     EXPECT_NE(d.severity, Severity::Error) << d.to_string();
 }
 
+// A lenient read of a model's node, its refused parameters as repair records.
+std::optional<Node> read_repairing(const std::string& text, std::vector<RepairRecord>& recs) {
+  ModelNode m = read_model_node(text);
+  recs = refused_param_records(m.refused);
+  EXPECT_EQ(bool(m.node), !m.error) << text;
+  return m.node;
+}
+
 TEST(Repair, DropsParametersTheTypeLacks) {
   Graph g = base_graph();
   std::vector<RepairRecord> recs;
-  Node n = read_node_repairing(
+  Node n = *read_repairing(
       "- {id: b, type: blur, in: {input1: gray}, params: {intensity: 3, sharpness: 2, "
       "glow: [1, 2]}}",
       recs);
@@ -50,11 +59,11 @@ TEST(Repair, DropsParametersTheTypeLacks) {
   expect_valid_after(g, r);
   // Only parameters are repaired: a syntax error or an unknown type is still an error.
   recs.clear();
-  EXPECT_THROW(read_node_repairing("- {id: b, type: blur, params: {", recs), UserError);
-  EXPECT_THROW(read_node_repairing("- {id: b, type: nope, params: {a: 1}}", recs), UserError);
+  EXPECT_FALSE(read_repairing("- {id: b, type: blur, params: {", recs));
+  EXPECT_FALSE(read_repairing("- {id: b, type: nope, params: {a: 1}}", recs));
   // A parameter that is the only one goes with its map.
   recs.clear();
-  Node m = read_node_repairing("- {id: b, type: blur, params: {foo: 1}}", recs);
+  Node m = *read_repairing("- {id: b, type: blur, params: {foo: 1}}", recs);
   EXPECT_EQ(recs.size(), 1u);
   EXPECT_TRUE(m.params.empty());
 }

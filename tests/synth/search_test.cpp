@@ -306,6 +306,57 @@ TEST(Search, ModelErrorsEndTheRunWithinBounds) {
   EXPECT_NE(r.failure.find("connection refused"), std::string::npos) << r.failure;
 }
 
+// Bad model output (text that does not read, a node that does not validate) is the model's
+// fault: a rejection, counted, and the search goes on.
+TEST(Search, MalformedProposalsAreCountedAsRejections) {
+  ReplayModel model(small());
+  model.fault = [](int idx, int count) -> std::optional<std::string> {
+    if (idx == 2 && count == 0) return std::string("- {id: nrm, type: normal, in: {input1: ");
+    if (idx == 5 && count == 0)  // an output without an identifier does not validate
+      return std::string(
+          "- {id: basecolor, type: output, usage: baseColor, in: {inputNodeOutput: col}}");
+    return std::nullopt;
+  };
+  SearchLog log;
+  SearchOptions o = fast_options(&log);
+  o.calls_per_step = 3;
+  SearchResult r = run_search(model, o);
+  ASSERT_TRUE(r.valid) << r.failure;
+  EXPECT_EQ(r.stats.rejected, 2);
+  EXPECT_EQ(r.stats.model_errors, 0);
+  EXPECT_EQ(r.stats.generated, 12);
+  std::vector<std::string> errors;
+  for (const auto& e : events(log, "attempt"))
+    if (e.outcome == "rejected") errors.push_back(e.error);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].rfind("parse: ", 0), 0u) << errors[0];
+  EXPECT_EQ(errors[1].rfind("check: ", 0), 0u) << errors[1];
+}
+
+// An internal error inside a step is a bug, not a model's invalid proposal or failure: it
+// propagates out of the search instead of being counted.
+TEST(Search, InternalErrorsInAStepAreNotSwallowed) {
+  class Broken : public ReplayModel {
+   public:
+    using ReplayModel::ReplayModel;
+    std::vector<Candidate> next_nodes(const GenerationContext& ctx,
+                                      const SampleOptions& options) override {
+      if (ctx.graph->nodes.size() == 3) throw InternalError("broken invariant in the model");
+      return ReplayModel::next_nodes(ctx, options);
+    }
+  } model(small());
+  SearchLog log;
+  SearchOptions o = fast_options(&log);
+  o.max_model_errors = 5;
+  EXPECT_THROW(run_search(model, o), InternalError);
+  EXPECT_EQ(model.calls, 3);  // three nodes accepted, then the fourth call failed
+  EXPECT_TRUE(events(log, "model_error").empty());
+  // The baseline lets it through as well.
+  Broken again(small());
+  o.tree_search = false;
+  EXPECT_THROW(run_search(again, o), InternalError);
+}
+
 TEST(Search, NoTreeSearchSamplesWholeGraphs) {
   {
     ReplayModel model(small());
