@@ -101,20 +101,21 @@ std::vector<std::string> referenced_params(const std::string& text) {
   return out;
 }
 
-std::string rgb_text(const std::array<float, 3>& c) {
-  return "[" + format_float(c[0]) + ", " + format_float(c[1]) + ", " + format_float(c[2]) + "]";
-}
-
 float round3(float v) {
   return std::round(std::clamp(v, 0.f, 1.f) * 1000.f) / 1000.f;
 }
+
+// A parameter value the table gives as text, and the value the CompactSBS reader makes of it
+// (nullopt: it refuses the text).
+using ValueTexts = std::map<std::string, std::optional<Param>>;
 
 }  // namespace
 
 struct EmbeddedModel::Impl {
   const Catalog* catalog;
   std::map<std::string, Table> tables;
-  std::vector<std::string> vocab;  // proposable catalog types, then "output", then "END"
+  std::map<std::string, ValueTexts> values;  // "type|param" -> every `pval` text, read once
+  std::vector<std::string> vocab;            // proposable catalog types, then "output", then "END"
   std::vector<const NodeDef*> vocab_def;
   int n_types = 0;  // proposable catalog types in vocab
 
@@ -137,6 +138,13 @@ struct EmbeddedModel::Impl {
     if (!r || r->total == 0) return u;
     return (1 - kUniformShare) * r->get(outcome) / static_cast<double>(r->total) +
            kUniformShare * u;
+  }
+  // The value `text` of the `pval` row `key` reads to (nullopt: the reader refuses it).
+  std::optional<Param> value(const std::string& key, const std::string& text) const {
+    auto row = values.find(key);
+    if (row == values.end()) return std::nullopt;
+    auto it = row->second.find(text);
+    return it == row->second.end() ? std::nullopt : it->second;
   }
   double bucket_prob(const std::string& table, const std::string& outcome, int buckets) const {
     const Row* r = row(table, "");
@@ -257,9 +265,10 @@ struct Step {
            m.bucket_prob(pre + "open", seq[j].consumed ? "used" : "open", 2);
   }
 
-  // Source text ("node" or "node.output") of an input `port` of a new node of type `dst`.
-  std::string pick_source(const std::string& dst, const PortDef& port, std::set<int>& used,
-                          Rng& rng, double& lp) {
+  // The source (a node, and its output when it has several) of an input `port` of a new node
+  // of type `dst`.
+  Connection pick_source(const std::string& dst, const PortDef& port, std::set<int>& used, Rng& rng,
+                         double& lp) {
     // Reading a node another slot of this node already reads is rarer than reading a new one.
     const Row* dup = m.row("dup", "");
     const double p_same = dup ? (dup->get("same") + 1.0) / (dup->total + 2.0) : 0.2;
@@ -291,8 +300,8 @@ struct Step {
     int k = choose(w, opt.temperature, opt.top_p, rng, &lp);
     used.insert(sources[k]);
     const SeqNode& s = seq[sources[k]];
-    if (outs[k] == 0 || s.out_names.size() <= 1) return s.id;
-    return s.id + "." + s.out_names[outs[k]];
+    if (outs[k] == 0 || s.out_names.size() <= 1) return Connection{s.id, {}};
+    return Connection{s.id, s.out_names[outs[k]]};
   }
 
   bool value_usable(const std::string& text) const {
@@ -302,24 +311,42 @@ struct Step {
     return true;
   }
 
-  // Value text of parameter `p` of a new `type` node, or empty to leave it at its default.
-  std::string pick_value(const std::string& type, const ParamDef& p, Rng& rng, double& lp) {
+  // A value drawn for parameter `p` of a new node: unset leaves it at its default; set without
+  // a value when the drawn text does not read (the node then keeps every default).
+  struct Pick {
+    bool set = false;
+    std::optional<Param> param;
+  };
+
+  // The target palette as a value of `p`, built in the IR.
+  static Param palette_gradient(const Palette& pal) {
+    Gradient g;
+    for (int q = 0; q < 5; ++q) {
+      GradientKey key;
+      key.position = q * 0.25f;
+      key.color = {pal.keys[q][0], pal.keys[q][1], pal.keys[q][2], 1.f};
+      g.push_back(key);
+    }
+    Param prm;
+    prm.value = std::move(g);
+    return prm;
+  }
+  static Param palette_color(const Palette& pal) {
+    Param prm;
+    prm.value = Float4{pal.mean[0], pal.mean[1], pal.mean[2], 1.f};
+    return prm;
+  }
+
+  Pick pick_value(const std::string& type, const ParamDef& p, Rng& rng, double& lp) {
     const std::string key = type + "|" + p.name;
     const Row* set = m.row("pset", key);
     if (!set) return {};
     // The target's palette can replace a colour value: the only conditioning on image content.
     if (palette.valid && rng.next() < 0.5) {
-      if (p.type == ValueType::Gradient) {
-        std::string g = "[";
-        for (int q = 0; q < 5; ++q)
-          g += std::string(q ? ", " : "") + "[" + format_float(q * 0.25f) + ", " +
-               rgb_text(palette.keys[q]) + "]";
-        return g + "]";
-      }
+      if (p.type == ValueType::Gradient) return {true, palette_gradient(palette)};
       if (p.type == ValueType::Float4 && p.name.find("color") != std::string::npos &&
           set->get("1") > 0)
-        return "[" + format_float(palette.mean[0]) + ", " + format_float(palette.mean[1]) + ", " +
-               format_float(palette.mean[2]) + ", 1]";
+        return {true, palette_color(palette)};
     }
     std::vector<double> sw = {set->get("0") + 1.0, static_cast<double>(set->get("1"))};
     if (choose(sw, opt.temperature, 1.0, rng, &lp) != 1) return {};
@@ -332,17 +359,15 @@ struct Step {
     std::vector<double> w;
     for (auto& t : texts) w.push_back(static_cast<double>(vals->get(t)));
     int k = choose(w, opt.temperature, opt.top_p, rng, &lp);
-    return k < 0 ? std::string() : texts[k];
+    if (k < 0) return {};
+    return {true, m.value(key, texts[k])};
   }
 
-  struct Built {
-    std::string id, text, text_no_params;
-  };
-
-  Built build_node(const NodeDef& d, Rng& rng, double& lp) {
-    Built b;
-    b.id = fresh_id(d.name);
-    std::string in;
+  // A new node of type `d` in the IR: inputs from the graph so far, drawn parameter values.
+  Node build_node(const NodeDef& d, Rng& rng, double& lp) {
+    Node n;
+    n.id = fresh_id(d.name);
+    n.type = d.name;
     std::set<int> used;
     for (const PortDef& p : d.inputs) {
       if (sources.empty()) break;
@@ -355,53 +380,35 @@ struct Step {
         connect = choose({1 - p1, p1}, opt.temperature, 1.0, rng, &lp) == 1;
       }
       if (!connect) continue;
-      std::string src = pick_source(d.name, p, used, rng, lp);
-      in += std::string(in.empty() ? "" : ", ") +
-            (compact::is_plain_safe(p.name) ? p.name : compact::quote(p.name)) + ": " + src;
+      n.inputs[p.name] = pick_source(d.name, p, used, rng, lp);
     }
-    std::string params;
+    bool readable = true;
     for (const ParamDef& p : d.params) {
       // Common parameters (output size, format, tiling...) change resolution and storage, not
       // the look: generated nodes keep the inherited ones.
       if (p.common) continue;
-      std::string v = pick_value(d.name, p, rng, lp);
-      if (v.empty()) continue;
-      params += std::string(params.empty() ? "" : ", ") + p.name + ": " + v;
+      Pick v = pick_value(d.name, p, rng, lp);
+      if (!v.set) continue;
+      if (v.param)
+        n.params[p.name] = std::move(*v.param);
+      else
+        readable = false;
     }
-    std::string head = "- {id: " + b.id + ", type: " + d.name;
-    if (!in.empty()) head += ", in: {" + in + "}";
-    b.text_no_params = head + "}";
-    b.text = params.empty() ? b.text_no_params : head + ", params: {" + params + "}}";
-    return b;
+    if (!readable) n.params.clear();  // a drawn value does not read: every default instead
+    return n;
   }
 
-  // Channel (colour?) of the first output of `node_text` appended to the graph.
-  std::optional<bool> new_node_color(const std::string& node_text) const {
-    try {
-      Graph g = ctx.graph ? *ctx.graph : Graph{};
-      g.nodes.push_back(read_compact_node(node_text, *m.catalog));
-      GraphTypes t = infer_types(g, *m.catalog);
-      if (t.outputs.back().empty()) return std::nullopt;
-      return t.outputs.back()[0] == PortType::Color;
-    } catch (const UserError&) {
-      return std::nullopt;
-    }
-  }
-
-  // Keeps the text only when it reads back as one node; drops the parameters otherwise.
-  std::string checked(const Built& b) const {
-    for (const std::string* t : {&b.text, &b.text_no_params}) {
-      try {
-        read_compact_node(*t, *m.catalog);
-        return *t;
-      } catch (const UserError&) {
-      }
-    }
-    return {};
+  // Channel (colour?) of the first output of `node` appended to the graph.
+  std::optional<bool> new_node_color(const Node& node) const {
+    Graph g = ctx.graph ? *ctx.graph : Graph{};
+    g.nodes.push_back(node);
+    GraphTypes t = infer_types(g, *m.catalog);
+    if (t.outputs.back().empty()) return std::nullopt;
+    return t.outputs.back()[0] == PortType::Color;
   }
 
   // An output node of a missing PBR usage, or first the node that should feed it.
-  std::string output_or_feeder(Rng& rng, double& lp) {
+  std::optional<Node> output_or_feeder(Rng& rng, double& lp) {
     std::vector<std::string> missing;
     for (const char* u : kPbrUsages)
       if (!usage_present(seq, u)) missing.push_back(u);
@@ -433,9 +440,13 @@ struct Step {
       int k = choose(fw, opt.temperature, opt.top_p, rng, &lp);
       std::string stem = usage;
       std::transform(stem.begin(), stem.end(), stem.begin(), ::tolower);
-      std::string id = fresh_id(stem);
-      return "- {id: " + id + ", type: output, usage: " + usage + ", identifier: " + stem +
-             ", in: {inputNodeOutput: " + seq[sources[k]].id + "}}";
+      Node out;
+      out.id = fresh_id(stem);
+      out.type = "output";
+      out.params["usage"].value = usage;
+      out.params["identifier"].value = stem;
+      out.inputs["inputNodeOutput"] = Connection{seq[sources[k]].id, {}};
+      return out;
     }
     // No sensible feeder yet: propose one (e.g. `normal` from a height-like gray node).
     std::vector<double> tw(m.n_types, 0.0);
@@ -448,17 +459,16 @@ struct Step {
                                                               : 0.01;
       tw[i] = feed_prob(usage, m.vocab[i]) * c;
     }
-    std::string fallback;
+    std::optional<Node> fallback;
     for (int attempt = 0; attempt < 6; ++attempt) {
       double alp = 0;
       int k = choose(tw, opt.temperature, opt.top_p, rng, &alp);
       if (k < 0) break;
-      std::string text = checked(build_node(*m.vocab_def[k], rng, alp));
-      if (text.empty()) continue;
-      if (fallback.empty()) fallback = text;
-      if (new_node_color(text) == want_color) {
+      Node n = build_node(*m.vocab_def[k], rng, alp);
+      if (!fallback) fallback = n;
+      if (new_node_color(n) == want_color) {
         lp += alp;
-        return text;
+        return n;
       }
     }
     return fallback;
@@ -474,9 +484,18 @@ struct Step {
     if (tok == kEndOfGraph) {
       c.text = kEndOfGraph;
     } else if (tok == kOutputToken) {
-      c.text = output_or_feeder(rng, c.logprob);
+      c.node = output_or_feeder(rng, c.logprob);
     } else {
-      c.text = checked(build_node(*m.vocab_def[k], rng, c.logprob));
+      c.node = build_node(*m.vocab_def[k], rng, c.logprob);
+    }
+    if (c.node) {
+      // The text the node is proposed as: the writer's line (a node it cannot print is none).
+      try {
+        c.text = write_compact_node(*c.node, *m.catalog);
+        c.text.pop_back();  // the line's newline
+      } catch (const UserError&) {
+        c.node.reset();
+      }
     }
     return c;
   }
@@ -499,6 +518,15 @@ EmbeddedModel::EmbeddedModel(EmbeddedStats stats, std::string name, const Catalo
       }
     }
   }
+  // Every value text, read once into the IR: the sampler builds nodes, the writer prints them.
+  if (auto pval = stats_.tables.find("pval"); pval != stats_.tables.end())
+    for (const auto& [key, texts] : pval->second) {
+      const size_t bar = key.find('|');
+      if (bar == std::string::npos) continue;
+      ValueTexts& row = impl->values[key];
+      for (const auto& [text, count] : texts)
+        row.emplace(text, param_from_text(key.substr(0, bar), key.substr(bar + 1), text, catalog));
+    }
   std::vector<const NodeDef*> defs;
   for (const auto& d : catalog.nodes())
     if (proposed_type(*d)) defs.push_back(d.get());

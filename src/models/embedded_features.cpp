@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "compact/compact.h"
+#include "compact/compact_text.h"
 #include "core/diagnostic.h"
 
 namespace mm::embedded {
@@ -126,6 +127,21 @@ std::string param_text(const Node& n, const std::string& param, const Catalog& c
   if (text.compare(text.size() - 3, 3, "}}\n") != 0) return {};
   size_t start = pos + prefix.size();
   return text.substr(start, text.size() - 3 - start);
+}
+
+std::optional<Param> param_from_text(const std::string& type, const std::string& param,
+                                     const std::string& text, const Catalog& catalog) {
+  // The one-parameter node param_text cut the value from.
+  const std::string line = "- {id: x, type: " + compact::quote(type) + ", params: {" +
+                           compact::quote(param) + ": " + text + "}}";
+  try {
+    Node n = read_compact_node(line, catalog);
+    auto it = n.params.find(param);
+    if (it == n.params.end() || n.params.size() != 1) return std::nullopt;
+    return it->second;
+  } catch (const UserError&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace mm::embedded

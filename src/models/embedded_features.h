@@ -2,6 +2,7 @@
 // Context features of the embedded model, shared by training (counting) and sampling, so that
 // the model sees at generation exactly the features it counted (docs/embedded_model.md).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,13 @@ bool usage_present(const std::vector<SeqNode>& seq, const std::string& usage);
 bool usage_wants_color(const std::string& usage);
 
 // The CompactSBS text of one parameter value of `n` (as write_compact_node writes it), or empty
-// when the parameter is at its default (elided) or cannot be written.
+// when the parameter is at its default (elided) or cannot be written. Training counts values so.
 std::string param_text(const Node& n, const std::string& param, const Catalog& catalog);
+// The inverse, for sampling: the parameter `param` of a `type` node whose value is the CompactSBS
+// text `text` (as param_text gives it), read by the CompactSBS reader; nullopt when it refuses
+// the value. The two are the model's only bridge between value texts and the IR (CompactSBS
+// reads and writes whole nodes only).
+std::optional<Param> param_from_text(const std::string& type, const std::string& param,
+                                     const std::string& text, const Catalog& catalog);
 
 }  // namespace mm::embedded

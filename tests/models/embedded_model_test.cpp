@@ -189,8 +189,12 @@ TEST(EmbeddedModel, TemperatureZeroPicksTheMode) {
     o.seed = seed;
     auto c = m.next_nodes(ctx, o);
     ASSERT_EQ(c.size(), 1u);
-    // The most frequent value of each parameter too: intensity 4 was set in both graphs.
-    EXPECT_EQ(c[0].text, "- {id: blur, type: blur, in: {input1: n}, params: {intensity: 4}}");
+    // The most frequent value of each parameter too: intensity 4 was set in both graphs. The
+    // proposal is the node itself (IR), its text the writer's line of it (which quotes "n").
+    ASSERT_TRUE(c[0].node);
+    EXPECT_EQ(*c[0].node, read_compact_node(
+                              "- {id: blur, type: blur, in: {input1: n}, params: {intensity: 4}}"));
+    EXPECT_EQ(c[0].text + "\n", write_compact_node(*c[0].node));
   }
 }
 
