@@ -318,7 +318,7 @@ struct Step {
     std::optional<Param> param;
   };
 
-  // The target palette as a value of `p`, built in the IR.
+  // The target palette as values: a gradient of its five colours, its mean colour.
   static Param palette_gradient(const Palette& pal) {
     Gradient g;
     for (int q = 0; q < 5; ++q) {
