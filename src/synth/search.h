@@ -15,6 +15,7 @@
 #include "engine/engine.h"
 #include "graph/graph.h"
 #include "synth/model.h"
+#include "synth/prompt.h"
 #include "synth/search_log.h"
 
 namespace mm {
@@ -49,8 +50,9 @@ struct SearchOptions {
   std::string graph_name = "generated";
   SearchLog* log = nullptr;                             // every attempt, backtrack and the summary
   std::function<void(const SearchProgress&)> progress;  // after every model call
-  // Constraint text for the model (synth/grammar.h) given the context; empty function: none.
-  std::function<std::string(const GenerationContext&)> grammar;
+  // How the prompt parts a model asks for are built (Model::prompt_parts: the search builds
+  // them once per step, the step's node grammar among them, synth/prompt.h build_model_prompt).
+  PromptOptions prompt;
 };
 
 struct SearchStats {
@@ -88,7 +90,10 @@ struct SearchResult {
 };
 
 // Runs the search. `engine` (null: a private one) is reused so that repeated runs share its
-// cache. Throws UserError only for bad options; a model that fails is a failed result.
+// cache. Throws UserError only for bad options; a model that fails (a UserError from the
+// model) is a failed result, and bad model output and graphs that do not check or execute are
+// rejections. Anything else thrown inside a step (an InternalError: a bug, not the model's)
+// propagates.
 SearchResult run_search(Model& model, const SearchOptions& options, Engine* engine = nullptr,
                         const Catalog& catalog = Catalog::builtin());
 

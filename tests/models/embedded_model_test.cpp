@@ -189,9 +189,30 @@ TEST(EmbeddedModel, TemperatureZeroPicksTheMode) {
     o.seed = seed;
     auto c = m.next_nodes(ctx, o);
     ASSERT_EQ(c.size(), 1u);
-    // The most frequent value of each parameter too: intensity 4 was set in both graphs.
-    EXPECT_EQ(c[0].text, "- {id: blur, type: blur, in: {input1: n}, params: {intensity: 4}}");
+    // The most frequent value of each parameter too: intensity 4 was set in both graphs. The
+    // proposal is the node itself (IR), its text the writer's line of it (which quotes "n").
+    ASSERT_TRUE(c[0].node);
+    EXPECT_EQ(*c[0].node, read_compact_node(
+                              "- {id: blur, type: blur, in: {input1: n}, params: {intensity: 4}}"));
+    EXPECT_EQ(c[0].text + "\n", write_compact_node(*c[0].node));
   }
+}
+
+// The model proposes exactly the atomic and library types the catalog marks `generate: yes`
+// (each keeps a share of the base distribution), plus outputs; never the others.
+TEST(EmbeddedModel, ProposesTheCatalogsProposedTypes) {
+  EmbeddedModel m(toy_stats(), "test");
+  Graph g = read_compact_graph(kGraphA);
+  g.nodes.resize(1);
+  std::set<std::string> proposed, want{"output"};
+  for (auto& [t, p] : m.type_distribution(context_of(g))) proposed.insert(t);
+  for (const auto& d : Catalog::builtin().nodes())
+    if ((d->kind == NodeKind::Atomic || d->kind == NodeKind::Library) &&
+        d->generate == Generate::Yes)
+      want.insert(d->name);
+  EXPECT_EQ(proposed, want);
+  for (const char* never : {"fxmaps", "bitmap", "svg", "text", "valueprocessor", "input_color"})
+    EXPECT_FALSE(proposed.count(never)) << never;
 }
 
 // Generates greedily (first candidate that reads, validates and executes at 64²) the way a
