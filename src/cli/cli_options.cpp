@@ -41,14 +41,15 @@ const std::vector<CliOption>& build_table() {
       {{"-g", "--graph"},
        "NAME",
        "the graph to use when the file holds several",
-       {"render", "validate", "convert", "viz", "report"},
+       {"render", "validate", "convert", "viz", "report", "optimize"},
        [](CliOptions& o, const std::string& v) { o.graph = v; }},
       {{"-o", "--output"},
        "PATH",
-       "render, prep, report: output directory (created if missing); diff: difference image "
+       "render, prep, report, optimize: output directory (created if missing); diff: difference "
+       "image "
        "written on failure; viz, trace: the picture file; train: the model file; generate: the "
        "samples' directory",
-       {"render", "diff", "prep", "viz", "report", "train", "generate", "trace"},
+       {"render", "diff", "prep", "viz", "report", "train", "generate", "trace", "optimize"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --output: empty path");
          o.output = v;
@@ -57,7 +58,7 @@ const std::vector<CliOption>& build_table() {
        "N",
        "output size in pixels, a power of two from 1 to 8192 (default: the graph's, else 512; "
        "viz: 256; compare: the analysis size, 256)",
-       {"render", "viz", "report", "generate", "compare"},
+       {"render", "viz", "report", "generate", "compare", "optimize"},
        [](CliOptions& o, const std::string& v) {
          int64_t n = parse_int_option("--size", v, 1, INT64_MAX);
          if (n > 8192)
@@ -69,7 +70,7 @@ const std::vector<CliOption>& build_table() {
       {{"--seed"},
        "N",
        "random seed (default 0)",
-       {"render", "viz", "report", "generate"},
+       {"render", "viz", "report", "generate", "optimize"},
        [](CliOptions& o, const std::string& v) {
          o.seed = static_cast<uint32_t>(parse_int_option("--seed", v, 0, UINT32_MAX));
        }},
@@ -89,7 +90,7 @@ const std::vector<CliOption>& build_table() {
       {{"-j", "--threads"},
        "N",
        "worker threads (default: all hardware threads)",
-       {"render"},
+       {"render", "optimize"},
        [](CliOptions& o, const std::string& v) {
          o.threads = static_cast<int>(parse_int_option("--threads", v, 1, 1024));
        }},
@@ -206,7 +207,7 @@ const std::vector<CliOption>& build_table() {
        "a folder searched (recursively, by exact file name) for a dependency not found where the "
        "package says: the source X.sbs of a dependency on X.sbsar or a missing X.sbs, and bitmaps "
        "saved on another machine; repeatable",
-       {"prep", "coverage", "info", "render", "viz", "report"},
+       {"prep", "coverage", "info", "render", "viz", "report", "optimize"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --package-path: empty path");
          o.package_paths.push_back(v);
@@ -215,7 +216,7 @@ const std::vector<CliOption>& build_table() {
        "DIR",
        "confine every file read (the package, its dependencies, bitmaps, fonts) to DIR and the "
        "--package-path folders, for packages you do not trust; repeatable",
-       {"render", "validate", "viz", "report", "convert", "info"},
+       {"render", "validate", "viz", "report", "convert", "info", "optimize"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --sandbox: empty path");
          o.sandbox.push_back(v);
@@ -268,8 +269,9 @@ const std::vector<CliOption>& build_table() {
 
       {{"--target"},
        "IMAGE",
-       "generate: PNG or EXR render of the material to reproduce (inverse generation)",
-       {"generate"},
+       "generate, optimize: PNG or EXR image of the material to reproduce (a render or a "
+       "photograph)",
+       {"generate", "optimize"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --target: empty path");
          o.target = v;
@@ -344,10 +346,59 @@ const std::vector<CliOption>& build_table() {
        }},
       {{"--time-limit"},
        "S",
-       "generate: wall time limit per sample in seconds (default 300)",
-       {"generate"},
+       "generate: wall time limit per sample in seconds (default 300); optimize: for the whole "
+       "fit (default 60)",
+       {"generate", "optimize"},
        [](CliOptions& o, const std::string& v) {
          o.time_limit = parse_float_option("--time-limit", v, 0, 1e9);
+         o.time_limit_set = true;
+       }},
+      {{"--max-evaluations"},
+       "N",
+       "optimize: at most N evaluations of the graph (reproducible results, whatever the "
+       "machine's speed)",
+       {"optimize"},
+       [](CliOptions& o, const std::string& v) {
+         o.max_evaluations = static_cast<int>(parse_int_option("--max-evaluations", v, 1, 1 << 30));
+       }},
+      {{"--params"},
+       "LIST",
+       "optimize: the parameters to fit, comma separated (node.param, node.param[k] or an exposed "
+       "parameter; default: those that move the distance most)",
+       {"optimize"},
+       [](CliOptions& o, const std::string& v) {
+         size_t start = 0;
+         while (start <= v.size()) {
+           size_t end = v.find(',', start);
+           if (end == std::string::npos) end = v.size();
+           if (end > start) o.fit_params.push_back(v.substr(start, end - start));
+           start = end + 1;
+         }
+         if (o.fit_params.empty()) throw UsageError("option --params: empty list");
+       }},
+      {{"--no-discrete"},
+       "",
+       "optimize: fit only continuous parameters (not integers, enums, booleans, seeds)",
+       {"optimize"},
+       [](CliOptions& o, const std::string&) { o.no_discrete = true; }},
+      {{"--sizes"},
+       "LIST",
+       "optimize: the resolution schedule, comma separated powers of two from 16 to 1024 (default "
+       "64,128,256)",
+       {"optimize"},
+       [](CliOptions& o, const std::string& v) {
+         size_t start = 0;
+         o.optimize_sizes.clear();
+         while (start <= v.size()) {
+           size_t end = v.find(',', start);
+           if (end == std::string::npos) end = v.size();
+           const std::string part = v.substr(start, end - start);
+           const int n = static_cast<int>(parse_int_option("--sizes", part, 16, 1024));
+           if ((n & (n - 1)) != 0)
+             throw UsageError("option --sizes: " + part + " is not a power of two");
+           o.optimize_sizes.push_back(n);
+           start = end + 1;
+         }
        }},
       {{"--beam"},
        "N",

@@ -80,7 +80,14 @@ struct CliOptions {
   bool no_tree_search = false;                 // --no-tree-search: the whole-graph baseline
   int max_nodes = 128;                         // --max-nodes
   double time_limit = 300;                     // --time-limit: seconds per sample
-  int beam = 3;                                // --beam: partial graphs kept (with --target)
+  bool time_limit_set = false;                 // --time-limit given (optimize's default differs)
+
+  // optimize (src/optimize/param_fit.h)
+  int max_evaluations = 0;              // --max-evaluations
+  std::vector<std::string> fit_params;  // --params
+  bool no_discrete = false;             // --no-discrete
+  std::vector<int> optimize_sizes;      // --sizes
+  int beam = 3;                         // --beam: partial graphs kept (with --target)
 };
 
 struct CliOption {

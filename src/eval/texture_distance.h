@@ -44,7 +44,7 @@ struct TextureDistance {
 
 // The weights of the total (docs/inverse.md explains their calibration).
 struct TextureWeights {
-  double structure = 1.0, detail = 0.5, marginals = 0.15, spectrum = 0.35, color = 1.5;
+  double structure = 1.0, detail = 0.5, marginals = 0.15, spectrum = 0.35, color = 3.0;
 };
 
 // `display`: an sRGB-encoded image of any size, 1 or 4 channels (alpha ignored), resampled to

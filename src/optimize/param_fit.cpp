@@ -221,17 +221,17 @@ struct Fit {
       eo.params[d.name] = exposed[d.name];
       return;
     }
+    // The value before the parameter is set (an unset one reads its catalog default).
+    const Value cur = current(d);
     Node* n = nullptr;
     for (Node& m : work.nodes)
       if (m.id == d.node) n = &m;
     Param& p = n->params[d.name];
-    if (d.kind == FitDimension::Kind::Choice || d.kind == FitDimension::Kind::Seed) {
-      const Value cur = current(d);
+    if (d.kind == FitDimension::Kind::Choice || d.kind == FitDimension::Kind::Seed)
       p.value = type_of(cur) == ValueType::Bool ? Value{v >= 0.5}
                                                 : Value{static_cast<int32_t>(std::lround(v))};
-    } else {
-      p.value = with_component(current(d), d.component, v);
-    }
+    else
+      p.value = with_component(cur, d.component, v);
   }
 
   double read(const FitDimension& d) const { return get_component(current(d), d.component); }
@@ -241,6 +241,8 @@ struct Fit {
     ++evaluations;
     EvalResult r = engine.evaluate(work, eo);
     double dist = kFailed;
+    if (getenv("MM_DEBUG_OPT") && !r.ok())
+      fprintf(stderr, "%s\n", to_string(r.diagnostics).c_str());
     if (r.ok()) {
       try {
         const Image cap = capture_render(work, r, size, eo.pool);
@@ -302,6 +304,67 @@ double nlopt_objective(unsigned n, const double* u, double* grad, void* data) {
     values[(*ctx->continuous)[i]] = d.lo + u[i] * (d.hi - d.lo);
   }
   return f.evaluate_at(values);
+}
+
+// The continuous dimensions: BOBYQA in [0, 1] per dimension, from the current best, for
+// `share` of the stage's time left.
+void continuous_pass(Fit& f, const std::vector<int>& continuous, double share) {
+  if (continuous.empty() || f.out_of_time()) return;
+  const unsigned n = static_cast<unsigned>(continuous.size());
+  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, n);
+  std::vector<double> lb(n, 0.0), ub(n, 1.0), u(n), step(n, 0.08);
+  for (unsigned i = 0; i < n; ++i) {
+    const FitDimension& d = f.dims[continuous[i]];
+    u[i] = std::clamp((f.x[continuous[i]] - d.lo) / (d.hi - d.lo), 0.0, 1.0);
+  }
+  nlopt_set_lower_bounds(opt, lb.data());
+  nlopt_set_upper_bounds(opt, ub.data());
+  nlopt_set_initial_step(opt, step.data());
+  NloptContext ctx{&f, &continuous, opt};
+  nlopt_set_min_objective(opt, nlopt_objective, &ctx);
+  nlopt_set_xtol_rel(opt, 1e-3);
+  const double seconds = std::chrono::duration<double>(f.deadline - Clock::now()).count();
+  nlopt_set_maxtime(opt, std::max(0.01, seconds * share));
+  double minf = 0;
+  nlopt_optimize(opt, u.data(), &minf);  // the best point is tracked by the objective
+  nlopt_destroy(opt);
+  f.x = f.best_x;
+}
+
+// The discrete dimensions, one after the other: every other choice, four new seeds, or steps
+// of one and of an eighth of the range for integers, as long as a step improves.
+void discrete_pass(Fit& f, const std::vector<int>& discrete, uint64_t seed, int pass) {
+  for (int i : discrete) {
+    const FitDimension& d = f.dims[i];
+    for (int walk = 0; walk < 16 && !f.out_of_time(); ++walk) {
+      std::vector<double> candidates;
+      if (d.kind == FitDimension::Kind::Choice) {
+        for (int c : d.choices)
+          if (c != std::lround(f.x[i]) && candidates.size() < 12) candidates.push_back(c);
+      } else if (d.kind == FitDimension::Kind::Seed) {
+        for (int k = 0; k < 4; ++k)
+          candidates.push_back(static_cast<double>(
+              Hasher(seed).add_u64(i).add_u64(k + 1).add_u64(pass).add_u64(walk).value() %
+              (1u << 30)));
+      } else {
+        const double big = std::max(1.0, std::round((d.hi - d.lo) / 8));
+        for (double delta : {-big, -1.0, 1.0, big}) {
+          const double v = f.x[i] + delta;
+          if (v >= d.lo && v <= d.hi) candidates.push_back(v);
+        }
+      }
+      const double before = f.best;
+      for (double c : candidates) {
+        if (f.out_of_time()) break;
+        std::vector<double> probe = f.x;
+        probe[i] = c;
+        f.evaluate_at(probe);
+      }
+      f.x = f.best_x;
+      // Choices and seeds were all tried; integers walk on while they improve.
+      if (d.kind != FitDimension::Kind::Integer || f.best >= before) break;
+    }
+  }
 }
 
 }  // namespace
@@ -403,54 +466,14 @@ OptimizeResult optimize_graph(const Graph& g, const Image& target, const EvalOpt
       // The probes found better points perhaps: start from the best.
       f.x = f.best_x;
     }
-    // Continuous dimensions: BOBYQA in [0, 1] per dimension.
-    if (!continuous.empty() && !f.out_of_time()) {
-      const unsigned n = static_cast<unsigned>(continuous.size());
-      nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, n);
-      std::vector<double> lb(n, 0.0), ub(n, 1.0), u(n), step(n, 0.08);
-      for (unsigned i = 0; i < n; ++i) {
-        const FitDimension& d = f.dims[continuous[i]];
-        u[i] = std::clamp((f.x[continuous[i]] - d.lo) / (d.hi - d.lo), 0.0, 1.0);
-      }
-      nlopt_set_lower_bounds(opt, lb.data());
-      nlopt_set_upper_bounds(opt, ub.data());
-      nlopt_set_initial_step(opt, step.data());
-      NloptContext ctx{&f, &continuous, opt};
-      nlopt_set_min_objective(opt, nlopt_objective, &ctx);
-      nlopt_set_xtol_rel(opt, 1e-3);
-      const double seconds = std::chrono::duration<double>(f.deadline - Clock::now()).count();
-      nlopt_set_maxtime(opt, std::max(0.01, seconds * (discrete.empty() ? 1.0 : 0.8)));
-      double minf = 0;
-      nlopt_optimize(opt, u.data(), &minf);  // the best point is tracked by the objective
-      nlopt_destroy(opt);
-      f.x = f.best_x;
-    }
-    // Discrete dimensions: each alternative in turn, the improvements kept.
-    for (int i : discrete) {
-      if (f.out_of_time()) break;
-      const FitDimension& d = f.dims[i];
-      std::vector<double> candidates;
-      if (d.kind == FitDimension::Kind::Choice) {
-        for (int c : d.choices)
-          if (c != std::lround(f.x[i]) && candidates.size() < 12) candidates.push_back(c);
-      } else if (d.kind == FitDimension::Kind::Seed) {
-        for (int k = 0; k < 4; ++k)
-          candidates.push_back(static_cast<double>(
-              Hasher(options.seed).add_u64(i).add_u64(k + 1).add_u64(s).value() % (1u << 30)));
-      } else {
-        const double big = std::max(1.0, std::round((d.hi - d.lo) / 8));
-        for (double delta : {-big, -1.0, 1.0, big}) {
-          const double v = f.x[i] + delta;
-          if (v >= d.lo && v <= d.hi) candidates.push_back(v);
-        }
-      }
-      for (double c : candidates) {
-        if (f.out_of_time()) break;
-        std::vector<double> probe = f.x;
-        probe[i] = c;
-        f.evaluate_at(probe);
-        f.x = f.best_x;
-      }
+    // Rounds of the continuous fit and the discrete search, each from where the other left
+    // the parameters (a noise's scale moves the best colour, and back), until a round gains
+    // nothing.
+    for (int round = 0; round < 4 && !f.out_of_time(); ++round) {
+      const double round_start = f.best;
+      continuous_pass(f, continuous, discrete.empty() ? 1.0 : 0.6);
+      discrete_pass(f, discrete, options.seed, s * 8 + round);
+      if (f.best > round_start - 1e-6) break;
     }
     st.after = f.best;
     st.evaluations = f.evaluations - evals_before;
