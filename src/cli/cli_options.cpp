@@ -49,7 +49,8 @@ const std::vector<CliOption>& build_table() {
        "image "
        "written on failure; viz, trace: the picture file; train: the model file; generate: the "
        "samples' directory",
-       {"render", "diff", "prep", "viz", "report", "train", "generate", "trace", "optimize"},
+       {"render", "diff", "prep", "viz", "report", "train", "generate", "trace", "optimize",
+        "index"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --output: empty path");
          o.output = v;
@@ -58,7 +59,7 @@ const std::vector<CliOption>& build_table() {
        "N",
        "output size in pixels, a power of two from 1 to 8192 (default: the graph's, else 512; "
        "viz: 256; compare: the analysis size, 256)",
-       {"render", "viz", "report", "generate", "compare", "optimize"},
+       {"render", "viz", "report", "generate", "compare", "optimize", "index"},
        [](CliOptions& o, const std::string& v) {
          int64_t n = parse_int_option("--size", v, 1, INT64_MAX);
          if (n > 8192)
@@ -70,7 +71,7 @@ const std::vector<CliOption>& build_table() {
       {{"--seed"},
        "N",
        "random seed (default 0)",
-       {"render", "viz", "report", "generate", "optimize"},
+       {"render", "viz", "report", "generate", "optimize", "index"},
        [](CliOptions& o, const std::string& v) {
          o.seed = static_cast<uint32_t>(parse_int_option("--seed", v, 0, UINT32_MAX));
        }},
@@ -236,7 +237,7 @@ const std::vector<CliOption>& build_table() {
       {{"--exclude-split"},
        "FILE",
        "a split file (materials/split.yaml) whose held-out materials are never trained on",
-       {"train"},
+       {"train", "index"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --exclude-split: empty path");
          o.exclude_split = v;
@@ -328,7 +329,7 @@ const std::vector<CliOption>& build_table() {
       {{"-n", "--num"},
        "N",
        "generate: number of samples (default 1)",
-       {"generate"},
+       {"generate", "index"},
        [](CliOptions& o, const std::string& v) {
          o.num = static_cast<int>(parse_int_option("--num", v, 1, 100000));
        }},
