@@ -363,9 +363,14 @@ void place_vertically(Layering& L, const Ranks& pos, const VizStyle& style) {
 
 // ---- The result ----
 
-// Moves the picture down to the margin, then fills in the boxes with their ports, the edge
-// routes (through their dummies) and the size.
-void emit_layout(const VizGraph& g, const VizStyle& style, Layering& L, VizLayout& out) {
+// Left edge of layer l.
+double layer_x(const VizStyle& style, int l) {
+  return style.margin + l * (style.box_width + style.layer_gap);
+}
+
+// Moves every item down by the shift that puts the top of the picture at the margin; returns
+// the bottom of the picture after the shift.
+double shift_to_margin(const VizStyle& style, Layering& L) {
   double min_top = 1e300, max_bottom = -1e300;
   for (int l = 0; l < L.layers; ++l)
     for (const auto& it : L.items[l]) {
@@ -375,14 +380,19 @@ void emit_layout(const VizGraph& g, const VizStyle& style, Layering& L, VizLayou
       max_bottom = std::max(max_bottom, bottom);
     }
   const double dy = style.margin - min_top;
-  auto layer_x = [&](int l) { return style.margin + l * (style.box_width + style.layer_gap); };
   for (int l = 0; l < L.layers; ++l)
-    for (auto& it : L.items[l]) {
-      it.y += dy;
+    for (auto& it : L.items[l]) it.y += dy;
+  return max_bottom + dy;
+}
+
+// The boxes with their port anchors, at their items' places.
+void emit_boxes(const VizGraph& g, const VizStyle& style, const Layering& L, VizLayout& out) {
+  for (int l = 0; l < L.layers; ++l)
+    for (const auto& it : L.items[l]) {
       if (it.node < 0) continue;
       VizBox& b = out.boxes[it.node];
       const VizNode& nd = g.nodes[it.node];
-      b.x = layer_x(l);
+      b.x = layer_x(style, l);
       b.y = it.y;
       b.w = style.box_width;
       b.h = it.height;
@@ -392,19 +402,22 @@ void emit_layout(const VizGraph& g, const VizStyle& style, Layering& L, VizLayou
       for (size_t k = 0; k < nd.outputs.size(); ++k)
         b.out_ports.push_back({b.x + b.w, b.y + port_offset(style, static_cast<int>(k))});
     }
+}
+
+// Each edge's route: from its output port, across the layers it passes through at its dummies'
+// heights, to its input port.
+void emit_routes(const VizGraph& g, const VizStyle& style, const Layering& L, VizLayout& out) {
   for (size_t ei = 0; ei < g.edges.size(); ++ei) {
     const auto& e = g.edges[ei];
     auto& pts = out.edges[ei].points;
     pts.push_back(out.boxes[e.from].out_ports[e.from_port]);
     for (auto [l, i] : L.dummies[ei]) {
       const double y = L.items[l][i].y;
-      pts.push_back({layer_x(l), y});
-      pts.push_back({layer_x(l) + style.box_width, y});
+      pts.push_back({layer_x(style, l), y});
+      pts.push_back({layer_x(style, l) + style.box_width, y});
     }
     pts.push_back(out.boxes[e.to].in_ports[e.to_port]);
   }
-  out.width = layer_x(L.layers - 1) + style.box_width + style.margin;
-  out.height = max_bottom + dy + style.margin;
 }
 
 // Edges must reference existing nodes and ports.
@@ -440,7 +453,11 @@ VizLayout layout_graph(const VizGraph& g, const VizStyle& style) {
   out.layers = L.layers;
   const Ranks pos = order_layers(L, out.crossings);
   place_vertically(L, pos, style);
-  emit_layout(g, style, L, out);
+  const double bottom = shift_to_margin(style, L);
+  emit_boxes(g, style, L, out);
+  emit_routes(g, style, L, out);
+  out.width = layer_x(style, L.layers - 1) + style.box_width + style.margin;
+  out.height = bottom + style.margin;
   return out;
 }
 
