@@ -64,6 +64,7 @@ CalibrationReport calibrate_texture_distance(const std::filesystem::path& dir, i
     TextureFeatures b;
     TextureTarget tiled;
     Image tiled_image;
+    MatchFeatures judge_a, judge_b, judge_flat;
   };
   std::vector<Photo> photos;
   while (std::getline(in, line)) {
@@ -76,10 +77,15 @@ CalibrationReport calibrate_texture_distance(const std::filesystem::path& dir, i
     p.b = texture_features(read_image(dir / (p.name + "_crop_b.png")), size);
     p.tiled_image = read_image(dir / (p.name + ".png"));
     p.tiled = texture_target(p.tiled_image, size);
+    p.judge_a = match_features(read_image(dir / (p.name + "_crop_a.png")));
+    p.judge_b = match_features(read_image(dir / (p.name + "_crop_b.png")));
+    p.judge_flat = match_features(flat_of(p.tiled_image));
     photos.push_back(std::move(p));
   }
   CalibrationReport r;
   r.size = size;
+  std::vector<MatchFeatures> judged;
+  for (const Photo& p : photos) judged.push_back(p.judge_a);
   std::vector<double> comp[6];
   for (size_t i = 0; i < photos.size(); ++i) {
     const Photo& p = photos[i];
@@ -111,6 +117,10 @@ CalibrationReport calibrate_texture_distance(const std::filesystem::path& dir, i
     row.shifted =
         texture_distance(p.tiled, texture_features(shifted(p.tiled_image, 137, 59), size)).total;
     row.turned = texture_distance(p.tiled, texture_features(turned(p.tiled_image), size)).total;
+    const MatchVerdict v = judge_match(p.judge_b, judged, i);
+    row.judge_rank = v.rank;
+    row.judge_matched = v.matched;
+    row.flat_matched = judge_match(p.judge_flat, judged, i).matched;
     r.rows.push_back(row);
   }
   r.median_different.structure = median(comp[0]);
@@ -126,7 +136,11 @@ std::string calibration_markdown(const CalibrationReport& r) {
   std::ostringstream s;
   char buf[512];
   int self_nearest = 0, flat_far = 0, shift_near = 0, turn_near = 0;
+  int judge_first = 0, judge_matched = 0, flat_matched = 0;
   for (const auto& row : r.rows) {
+    judge_first += row.judge_rank == 1;
+    judge_matched += row.judge_matched;
+    flat_matched += row.flat_matched;
     self_nearest += row.rank == 1;
     flat_far += row.flat > row.other_tiled;
     shift_near += row.shifted < row.other_tiled;
@@ -142,6 +156,13 @@ std::string calibration_markdown(const CalibrationReport& r) {
                 r.size, r.size, n, self_nearest, n, flat_far, n, shift_near, n, turn_near, n);
   s << buf;
   std::snprintf(buf, sizeof buf,
+                "The match judge (its own filter bank and spectrum, 256 px), with crop b of each "
+                "photo as the result and the crops a of all photos as the set: its own photo is "
+                "the nearest for %d of %d, and crop b counts as matched for %d of %d; a flat "
+                "patch of the photo's mean colour counts as matched for %d of %d.\n\n",
+                judge_first, n, judge_matched, n, flat_matched, n);
+  s << buf;
+  std::snprintf(buf, sizeof buf,
                 "Medians over pairs of different photos (what the weights balance): structure "
                 "%.3f, detail %.3f, marginals %.3f, spectrum %.3f, colour %.3f, total %.3f.\n\n",
                 r.median_different.structure, r.median_different.detail,
@@ -149,13 +170,14 @@ std::string calibration_markdown(const CalibrationReport& r) {
                 r.median_different.total);
   s << buf;
   s << "| photo | family | crop to crop | nearest other (which) | rank of its own crop | flat "
-       "patch | shifted | quarter turn | nearest other, tiled |\n"
-       "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+       "patch | shifted | quarter turn | nearest other, tiled | judge: rank, matched |\n"
+       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& row : r.rows) {
-    std::snprintf(
-        buf, sizeof buf, "| %s | %s | %.3f | %.3f (%s) | %d | %.3f | %.3f | %.3f | %.3f |\n",
-        row.name.c_str(), row.family.c_str(), row.same, row.nearest_other, row.nearest_name.c_str(),
-        row.rank, row.flat, row.shifted, row.turned, row.other_tiled);
+    std::snprintf(buf, sizeof buf,
+                  "| %s | %s | %.3f | %.3f (%s) | %d | %.3f | %.3f | %.3f | %.3f | %d, %s |\n",
+                  row.name.c_str(), row.family.c_str(), row.same, row.nearest_other,
+                  row.nearest_name.c_str(), row.rank, row.flat, row.shifted, row.turned,
+                  row.other_tiled, row.judge_rank, row.judge_matched ? "yes" : "no");
     s << buf;
   }
   return s.str();

@@ -2,12 +2,14 @@
 // The calibration of the texture distance on a set of real photographs (scripts/photos.sh):
 // for each photo, the distance between two disjoint crops of it against the distances to the
 // other photos, a flat patch of its mean colour, and shifted and quarter-turned copies of its
-// tiling. The table of docs/inverse.md (`multimat compare --calibrate DIR`).
+// tiling; and the match judge of inverse generation on the same crops. The table of docs/inverse.md
+// (`multimat compare --calibrate DIR`).
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "eval/texture_distance.h"
+#include "eval/texture_match.h"
 
 namespace mm {
 
@@ -21,6 +23,10 @@ struct CalibrationRow {
   double shifted = 0;      // the tiled photo to itself shifted (periodic)
   double turned = 0;       // the tiled photo to itself turned by a quarter turn
   double other_tiled = 0;  // the tiled photo to the nearest other tiled photo
+  // The match judge (eval/texture_match.h), which is not this distance: crop b judged as a
+  // result for the photo of crop a, against the other photos' crops a; and a flat patch.
+  int judge_rank = 0;
+  bool judge_matched = false, flat_matched = false;
 };
 
 struct CalibrationReport {

@@ -8,6 +8,7 @@
 
 #include "core/diagnostic.h"
 #include "core/hash.h"
+#include "eval/fft.h"
 #include "render/pbr.h"
 #include "render/preview.h"
 
@@ -111,48 +112,20 @@ void band_statistics(const Plane& b, int d, TextureFeatures& f) {
   f.moments.push_back(sd > 1e-6 ? m4 / (m2 * m2) : 3.0);
 }
 
-// In-place radix-2 FFT of n points (n a power of two).
-void fft(std::vector<std::complex<double>>& a) {
-  const size_t n = a.size();
-  for (size_t i = 1, j = 0; i < n; ++i) {
-    size_t bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) std::swap(a[i], a[j]);
-  }
-  for (size_t len = 2; len <= n; len <<= 1) {
-    const double ang = -2 * std::numbers::pi / static_cast<double>(len);
-    const std::complex<double> wl(std::cos(ang), std::sin(ang));
-    for (size_t i = 0; i < n; i += len) {
-      std::complex<double> w(1);
-      for (size_t k = 0; k < len / 2; ++k) {
-        const auto u = a[i + k], v = a[i + k + len / 2] * w;
-        a[i + k] = u + v;
-        a[i + k + len / 2] = u - v;
-        w *= wl;
-      }
-    }
-  }
-}
-
 // The power of the luminance in octave radial bins x orientation bins, as a distribution.
 void spectrum(const Plane& lum, TextureFeatures& f) {
   const int n = lum.n;
   double mean = 0;
   for (double v : lum.v) mean += v;
   mean /= static_cast<double>(lum.v.size());
-  std::vector<std::complex<double>> rows(static_cast<size_t>(n) * n), line(n);
-  for (int y = 0; y < n; ++y) {
-    for (int x = 0; x < n; ++x) line[x] = lum(x, y) - mean;
-    fft(line);
-    for (int x = 0; x < n; ++x) rows[static_cast<size_t>(y) * n + x] = line[x];
-  }
+  std::vector<std::complex<double>> plane(static_cast<size_t>(n) * n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) plane[static_cast<size_t>(y) * n + x] = lum(x, y) - mean;
+  fft2d(plane, n);
   std::vector<double> bins(kRadial * kAngular, 0.0);
-  for (int x = 0; x < n; ++x) {
-    for (int y = 0; y < n; ++y) line[y] = rows[static_cast<size_t>(y) * n + x];
-    fft(line);
-    for (int y = 0; y < n; ++y) {
-      const int fx = x <= n / 2 ? x : x - n, fy = y <= n / 2 ? y : y - n;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int fx = fft_frequency(x, n), fy = fft_frequency(y, n);
       const double r = std::hypot(fx, fy) / n;  // cycles per pixel
       if (r <= 0 || r > 0.5) continue;
       // Octaves below Nyquist: [0.25, 0.5], [0.125, 0.25], ... the last takes the rest.
@@ -161,9 +134,8 @@ void spectrum(const Plane& lum, TextureFeatures& f) {
       double ang = std::atan2(static_cast<double>(fy), static_cast<double>(fx));
       if (ang < 0) ang += std::numbers::pi;
       int ab = static_cast<int>(std::floor(ang / std::numbers::pi * kAngular + 0.5)) % kAngular;
-      bins[rb * kAngular + ab] += std::norm(line[y]);
+      bins[rb * kAngular + ab] += std::norm(plane[static_cast<size_t>(y) * n + x]);
     }
-  }
   double total = 0;
   for (double b : bins) total += b;
   for (double b : bins) f.spectrum.push_back(std::log(b / (total > 0 ? total : 1) + 1e-6));
@@ -274,17 +246,32 @@ TextureDistance compare(const TextureFeatures& a, const TextureFeatures& b,
                         const TextureWeights& w) {
   MM_INTERNAL_ASSERT(a.size == b.size && a.scales == b.scales);
   TextureDistance d;
+  // Contrast invariance: bands divided by the image's total band energy (Gram entries by its
+  // square), so that a fainter copy of a structure is that structure. A floor keeps a flat
+  // image flat.
+  double ca = 1, cb = 1;
+  if (w.contrast_invariant) {
+    ca = cb = 0;
+    for (int s = 0; s < a.scales; ++s) {
+      ca += a.energy[s];
+      cb += b.energy[s];
+    }
+    ca = std::max(ca, 0.02);
+    cb = std::max(cb, 0.02);
+  }
   for (int s = 0; s < a.scales; ++s) {
     double num = 0, na = 0, nb = 0;
     for (int k = 0; k < kGramSize; ++k) {
-      const double x = a.gram[s * kGramSize + k], y = b.gram[s * kGramSize + k];
+      const double x = a.gram[s * kGramSize + k] / (ca * ca),
+                   y = b.gram[s * kGramSize + k] / (cb * cb);
       num += (x - y) * (x - y);
       na += x * x;
       nb += y * y;
     }
     d.structure += std::sqrt(num) / (std::sqrt(na) + std::sqrt(nb) + 1e-9);
     // Energies of bands below the visible threshold (1e-3 of the L range) count as none.
-    d.detail += std::abs(std::log(a.energy[s] + 1e-3) - std::log(b.energy[s] + 1e-3));
+    d.detail +=
+        std::abs(std::log(a.energy[s] / ca + 1e-3) - std::log(b.energy[s] / cb + 1e-3));
     d.marginals +=
         std::min(std::abs(a.moments[2 * s] - b.moments[2 * s]), 4.0) / 4 +
         std::min(std::abs(std::log(a.moments[2 * s + 1] / b.moments[2 * s + 1])), 2.0) / 2;
