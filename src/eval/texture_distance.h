@@ -45,6 +45,9 @@ struct TextureDistance {
 // The weights of the total (docs/inverse.md explains their calibration).
 struct TextureWeights {
   double structure = 1.0, detail = 0.5, marginals = 0.15, spectrum = 0.35, color = 3.0;
+  // Structure and detail of each image divided by its total band energy: the shape of the
+  // texture whatever its contrast (retrieval: a fit changes contrast easily, structure not).
+  bool contrast_invariant = false;
 };
 
 // `display`: an sRGB-encoded image of any size, 1 or 4 channels (alpha ignored), resampled to

@@ -31,11 +31,13 @@ struct TextureIndex {
       const TextureTarget& target, int k, const TextureWeights& weights) const;
 };
 
-// The weights of retrieval: the texture distance's, the colour's a sixth of it (a graph whose
-// structure fits is worth fetching whatever its colours; the fit then finds them).
+// The weights of retrieval: the texture distance's, contrast invariant, the colour's a sixth of
+// it (a graph whose structure fits is worth fetching whatever its colours and contrast; the fit
+// then finds them).
 inline TextureWeights retrieval_weights() {
   TextureWeights w;
   w.color = 0.5;
+  w.contrast_invariant = true;
   return w;
 }
 
