@@ -8,7 +8,7 @@
 
 #include "compact/compact.h"
 #include "core/hash.h"
-#include "eval/image_distance.h"
+#include "eval/texture_distance.h"
 #include "graph/validate.h"
 #include "render/pbr.h"
 #include "render/preview.h"
@@ -148,7 +148,7 @@ class Search {
       throw UserError("", "calls_per_step", "at least one model call per step");
     if (o.exec_size_log2 < 0 || o.exec_size_log2 > kMaxSizeLog2)
       throw UserError("", "exec_size_log2", "execution size out of range");
-    if (o.target) target_ = distance_features(*o.target);
+    if (o.target) target_ = texture_target(*o.target, o.score_size);
   }
 
   SearchResult run() {
@@ -508,10 +508,71 @@ class Search {
     }
     if (!maps.base_color) maps.base_color = latest_color ? latest_color : latest_any;
     RenderOptions ro;
+    ro.scene = Scene::Capture;
     ro.size = o_.score_size;
     ro.supersample = 1;
-    Image render = render_material(maps, ro);
-    return image_distance(distance_features(render), target_).total;
+    const Image render = render_material(maps, ro);
+    return texture_distance(target_, texture_features(render, o_.score_size)).total;
+  }
+
+  // ---- seeds ---------------------------------------------------------------------------------
+  // A root state holding `seed`'s nodes, executed, each node a generated group (so backtracking
+  // may drop them too); none when the seed does not execute or exceeds the node limit.
+  std::optional<State> seeded_state(const Graph& seed) {
+    State st;
+    st.id = ++last_state_;
+    // Every prefix of the seed maps to the seed's state (the log knows no other).
+    st.chain.assign(seed.nodes.size() + 1, st.id);
+    st.chain[0] = 0;
+    st.graph = seed;
+    st.graph.name = o_.graph_name;
+    auto rejected = [&](const std::string& why) {
+      log_event("seed_rejected", [&](LogEntry& e) {
+        e.state = st.id;
+        e.error = why;
+        e.nodes = static_cast<int>(seed.nodes.size());
+      });
+      return std::nullopt;
+    };
+    if (seed.nodes.empty()) return rejected("the seed has no nodes");
+    if (static_cast<int>(seed.nodes.size()) > o_.max_nodes)
+      return rejected("the seed exceeds the node limit");
+    if (std::string why = validate_trial(st.graph); !why.empty()) return rejected(why);
+    EvalOptions eo;
+    eo.size_log2 = Int2{o_.exec_size_log2, o_.exec_size_log2};
+    eo.seed = o_.engine_seed;
+    for (const Node& n : st.graph.nodes) eo.targets.push_back(n.id);
+    EvalResult er;
+    try {
+      er = engine_.evaluate(st.graph, eo);
+    } catch (const UserError& ex) {
+      return rejected(std::string("execution: ") + ex.what());
+    }
+    stats_.executed_nodes += er.executed;
+    for (size_t i = 0; i < st.graph.nodes.size(); ++i) {
+      if (!er.nodes[i].ok || er.nodes[i].outputs.empty())
+        return rejected("node '" + st.graph.nodes[i].id + "' did not execute");
+      st.group_start.push_back(static_cast<int>(i));
+      st.nodes.push_back(node_state(st.graph.nodes[i], er.nodes[i].outputs));
+      st.images.push_back(er.nodes[i].outputs[0]);
+    }
+    st.max_groups = st.groups();
+    if (scoring()) st.distance = score(st);
+    // The seed's nodes as the log records them (a seed the writer cannot print is no seed).
+    std::string text;
+    try {
+      for (const Node& n : st.graph.nodes) text += write_compact_node(n, cat_);
+    } catch (const UserError& ex) {
+      return rejected(std::string("check: ") + ex.what());
+    }
+    log_event("seed", [&](LogEntry& e) {
+      e.parent = 0;
+      e.state = st.id;
+      e.node_text = text;
+      e.nodes = st.groups();
+      e.distance = scoring() ? st.distance : -1;
+    });
+    return st;
   }
 
   // ---- the tree search (and its beam for inverse generation) ---------------------------------
@@ -523,6 +584,16 @@ class Search {
     if (scoring()) root.distance = score(root);
     root.graph.name = o_.graph_name;
     std::vector<State> beam{root};
+    // Seeds (inverse generation: prefixes of retrieved graphs) join the first beam, the nearest
+    // first.
+    std::vector<State> seeded;
+    for (const Graph& g : o_.seeds)
+      if (auto st = seeded_state(g)) seeded.push_back(std::move(*st));
+    std::stable_sort(seeded.begin(), seeded.end(),
+                     [](const State& a, const State& b) { return a.distance < b.distance; });
+    if (static_cast<int>(seeded.size()) > beam_width()) seeded.resize(beam_width());
+    if (!scoring() && !seeded.empty()) beam.clear();
+    for (State& st : seeded) beam.push_back(std::move(st));
     std::vector<State> finished;
     std::string failure;
     while (!beam.empty()) {
@@ -775,7 +846,7 @@ class Search {
   const Catalog& cat_;
   Clock::time_point t0_;
   SearchStats stats_;
-  DistanceFeatures target_;
+  TextureTarget target_;
   int last_state_ = 0;
   int final_state_ = 0;
   int model_errors_ = 0;

@@ -5,8 +5,8 @@
 // A step whose candidates all fail is resampled; when failures persist, the i-th backtracking
 // step drops the 2^(i-1) most recent generated nodes. END is accepted only when the five PBR
 // outputs exist. With a target image the search keeps a beam of the best partial graphs, scored
-// by the image distance (eval/image_distance.h) of their current render. `tree_search = false`
-// is the baseline: whole graphs sampled node by node without checks, validated at the end.
+// by the texture distance (eval/texture_distance.h) of their current capture render. `tree_search =
+// false` is the baseline: whole graphs sampled node by node without checks, validated at the end.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -33,18 +33,23 @@ struct SearchProgress {
 struct SearchOptions {
   PromptMode mode = PromptMode::Text;
   const Image* target = nullptr;  // inverse generation (the target's 512² render) when set
-  bool tree_search = true;        // false: the --no-tree-search baseline
-  int max_nodes = 128;            // nodes in the graph (generated and inserted)
-  int max_samples = 5000;         // candidates in total
-  double max_seconds = 600;       // wall time
-  int candidates = 4;             // per model call (tree search; the baseline asks for 1)
-  int calls_per_step = 2;         // model calls of one step that yield nothing, then backtrack
-  int max_model_errors = 3;       // consecutive model failures (exceptions) that end the run
-  int beam_width = 3;             // inverse: partial graphs kept per step
-  int exec_size_log2 = 8;         // execution size of the search (256²)
-  int score_size = 128;           // inverse: render size for scoring
-  uint32_t engine_seed = 0;       // the graph's random seed when executed
-  uint64_t seed = 0;              // sampling seed (model calls get derived seeds)
+  // Graphs the tree search starts from besides the empty graph (inverse generation: prefixes of
+  // the retrieved graphs). Each is executed; with a target the nearest `beam_width` join the
+  // first beam, without one the first. A seed that does not execute is logged and left out.
+  std::vector<Graph> seeds;
+  bool tree_search = true;   // false: the --no-tree-search baseline
+  int max_nodes = 128;       // nodes in the graph (generated and inserted)
+  int max_samples = 5000;    // candidates in total
+  double max_seconds = 600;  // wall time
+  int candidates = 4;        // per model call (tree search; the baseline asks for 1)
+  int calls_per_step = 2;    // model calls of one step that yield nothing, then backtrack
+  int max_model_errors = 3;  // consecutive model failures (exceptions) that end the run
+  int beam_width = 3;        // inverse: partial graphs kept per step
+  int exec_size_log2 = 8;    // execution size of the search (256²)
+  int score_size = 128;      // inverse: capture render and analysis size of the scoring
+                             // (a power of two, 16 to 1024)
+  uint32_t engine_seed = 0;  // the graph's random seed when executed
+  uint64_t seed = 0;         // sampling seed (model calls get derived seeds)
   double temperature = 0.8;
   double top_p = 0.95;
   std::string graph_name = "generated";
@@ -86,7 +91,7 @@ struct SearchResult {
   bool valid = false;   // executes and has the five PBR outputs
   std::string failure;  // why not, when !valid
   SearchStats stats;
-  double distance = -1;  // inverse: image distance of the final render to the target
+  double distance = -1;  // inverse: texture distance of the final capture render to the target
 };
 
 // Runs the search. `engine` (null: a private one) is reused so that repeated runs share its

@@ -122,7 +122,8 @@ Graph replay_search_log(const std::vector<LogEntry>& entries, const Catalog& cat
   for (const auto& e : entries) {
     if (e.event == "start" && !e.graph_name.empty()) g.name = e.graph_name;
     if (e.event == "restart") states.clear();  // a new whole graph starts from state 0
-    if (e.event == "attempt" && (e.outcome == "accepted" || e.outcome == "unchecked") &&
+    if (((e.event == "attempt" && (e.outcome == "accepted" || e.outcome == "unchecked")) ||
+         e.event == "seed") &&
         e.state > 0) {
       states[e.state] = {e.parent, e.node_text};
       final_state = e.state;

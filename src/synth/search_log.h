@@ -23,7 +23,8 @@ struct LogRepair {
 
 struct LogEntry {
   // "start", "attempt", "backtrack", "restart" (no-tree-search: a new whole graph),
-  // "model_error", "summary".
+  // "model_error", "seed" (a starting graph: its nodes as node_text, parent 0),
+  // "seed_rejected", "summary".
   std::string event;
   int step = 0;     // model call index (attempt, model_error)
   int parent = -1;  // state the attempt was made from; backtrack: the state left

@@ -93,6 +93,13 @@ std::string trace_svg(const std::vector<LogEntry>& entries, TraceStats* stats) {
       final_state = e.state;
       continue;
     }
+    if (e.event == "seed") {
+      // A starting graph of the search: one box for all its nodes.
+      of_state[e.state] =
+          add_child(0, Kind::Accepted, "seed (" + std::to_string(e.nodes) + " nodes)");
+      ++st.states;
+      continue;
+    }
     if (e.event != "attempt") continue;
     int parent = tree_node(e.parent);
     if (e.outcome == "accepted" || e.outcome == "unchecked") {

@@ -404,6 +404,7 @@ TEST(Search, InverseBeamPrefersTheCandidateCloserToTheTarget) {
   EvalResult er = engine.evaluate(mat, eo);
   ASSERT_TRUE(er.ok());
   RenderOptions ro;
+  ro.scene = Scene::Capture;
   ro.size = 128;
   Image target = render_material(maps_from_outputs(mat, er), ro);
 
@@ -426,6 +427,82 @@ TEST(Search, InverseBeamPrefersTheCandidateCloserToTheTarget) {
   EXPECT_EQ(nodes_text(r.graph), nodes_text(mat));
   EXPECT_GE(r.distance, 0);
   EXPECT_LT(r.distance, 0.1);
+}
+
+TEST(Search, StartsFromASeedAndLogsIt) {
+  // The seed: the material without its outputs; the replay model adds the five outputs.
+  Graph mat = small();
+  Graph seed = mat;
+  seed.nodes.resize(5);
+  ReplayModel model(mat);
+  SearchLog log;
+  SearchOptions o = fast_options(&log);
+  o.seeds = {seed};
+  const SearchResult r = run_search(model, o);
+  ASSERT_TRUE(r.valid) << r.failure;
+  EXPECT_EQ(nodes_text(r.graph), nodes_text(mat));
+  // The model was never asked for the seed's nodes: its first call saw all five.
+  ASSERT_FALSE(model.asked_sizes.empty());
+  EXPECT_EQ(model.asked_sizes.front(), 5);
+  EXPECT_EQ(r.stats.generated, 5);
+  const auto seeds = events(log, "seed");
+  ASSERT_EQ(seeds.size(), 1u);
+  EXPECT_EQ(seeds[0].nodes, 5);
+  // The log replays to the result, seed included.
+  const Graph replayed = replay_search_log(parse_search_log(log.jsonl()));
+  EXPECT_EQ(nodes_text(replayed), nodes_text(mat));
+}
+
+TEST(Search, ASeedThatDoesNotExecuteIsLoggedAndLeftOut) {
+  Graph mat = small();
+  // A seed whose node reads a node that is not there.
+  Graph bad;
+  bad.name = "bad";
+  Node a;
+  a.id = "a";
+  a.type = "levels";
+  a.inputs["input1"] = Connection{"nowhere", ""};
+  bad.nodes.push_back(a);
+  ReplayModel model(mat);
+  SearchLog log;
+  SearchOptions o = fast_options(&log);
+  o.seeds = {bad};
+  const SearchResult r = run_search(model, o);
+  ASSERT_TRUE(r.valid) << r.failure;
+  EXPECT_EQ(nodes_text(r.graph), nodes_text(mat));
+  ASSERT_EQ(events(log, "seed_rejected").size(), 1u);
+  EXPECT_FALSE(events(log, "seed_rejected")[0].error.empty());
+  EXPECT_TRUE(events(log, "seed").empty());
+}
+
+TEST(Search, InverseBeamStartsFromTheNearestSeeds) {
+  // With a target, seeds join the first beam; the seed that is the target's own material
+  // (without outputs) leads to the nearest result.
+  Graph mat = small();
+  Engine engine;
+  EvalOptions eo;
+  eo.size_log2 = Int2{6, 6};
+  EvalResult er = engine.evaluate(mat, eo);
+  ASSERT_TRUE(er.ok());
+  RenderOptions ro;
+  ro.scene = Scene::Capture;
+  ro.size = 64;
+  ro.supersample = 1;  // as the search scores
+  Image target = render_material(maps_from_outputs(mat, er), ro);
+  Graph seed = mat;
+  seed.nodes.resize(5);
+  ReplayModel model(mat);
+  SearchLog log;
+  SearchOptions o = fast_options(&log);
+  o.target = &target;
+  o.score_size = 64;
+  o.beam_width = 2;
+  o.seeds = {seed};
+  const SearchResult r = run_search(model, o, &engine);
+  ASSERT_TRUE(r.valid) << r.failure;
+  EXPECT_LT(r.distance, 1e-6);
+  ASSERT_EQ(events(log, "seed").size(), 1u);
+  EXPECT_GE(events(log, "seed")[0].distance, 0);
 }
 
 TEST(ImageDistance, ZeroForIdenticalSymmetricAndGrowing) {
