@@ -108,7 +108,7 @@ mm_layer(mm_eval DIRS eval DEPS mm_render)
 add_library(mm_optimize STATIC)
 mm_layer(mm_optimize DIRS optimize DEPS mm_eval LINK NLopt::nlopt)
 add_library(mm_synth STATIC)
-mm_layer(mm_synth DIRS synth DEPS mm_eval mm_viz mm_compact)
+mm_layer(mm_synth DIRS synth DEPS mm_optimize mm_viz mm_compact)
 add_library(mm_models STATIC)
 mm_layer(mm_models DIRS models DEPS mm_synth mm_dataset LINK PkgConfig::HTTPLIB)
 # Library services of a whole program: open any supported file, render packages, reports.

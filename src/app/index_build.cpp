@@ -20,21 +20,30 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> graph_files(const std::vector<fs::path>& dirs) {
-  std::vector<fs::path> out;
+// A graph file of the index and the name its entries get: the path below the folder given,
+// under that folder's name ("materials/brick_running.yaml"), the same on every machine.
+struct GraphFile {
+  fs::path path;
+  std::string name;
+};
+
+std::vector<GraphFile> graph_files(const std::vector<fs::path>& dirs) {
+  std::vector<GraphFile> out;
   for (const auto& d : dirs) {
     std::error_code ec;
     if (fs::is_regular_file(d, ec)) {
-      out.push_back(d);
+      out.push_back({d, d.filename().generic_string()});
       continue;
     }
     for (auto it = fs::recursive_directory_iterator(d, ec); !ec && it != fs::end(it);
          it.increment(ec))
       if (it->is_regular_file(ec) && it->path().extension() == ".yaml" &&
           it->path().filename() != "split.yaml")
-        out.push_back(it->path());
+        out.push_back(
+            {it->path(), (d.filename() / fs::relative(it->path(), d, ec)).generic_string()});
   }
-  std::sort(out.begin(), out.end());
+  std::sort(out.begin(), out.end(),
+            [](const GraphFile& a, const GraphFile& b) { return a.name < b.name; });
   return out;
 }
 
@@ -179,7 +188,7 @@ Graph generator_material(const NodeDef& def, const std::map<std::string, Value>&
 
 // Changes with what build_index makes of its inputs (scale variants, templates, ...), so an
 // index of an older build is rebuilt.
-constexpr uint64_t kBuilderVersion = 2;
+constexpr uint64_t kBuilderVersion = 3;
 
 uint64_t index_inputs_hash(const IndexBuildOptions& o) {
   Hasher h(0x1de7u);
@@ -187,8 +196,8 @@ uint64_t index_inputs_hash(const IndexBuildOptions& o) {
   for (const auto& f : embedded_catalog_files()) h.add_string(f.name).add_string(f.text);
   h.add_u64(o.generators).add_i64(o.variants).add_i64(o.size).add_u64(o.seed);
   for (const auto& f : graph_files(o.graph_dirs)) {
-    h.add_string(f.generic_string());
-    h.add_string(read_file(f));
+    h.add_string(f.name);
+    h.add_string(read_file(f.path));
   }
   if (!o.exclude_split.empty()) h.add_string(read_file(o.exclude_split));
   return h.value();
@@ -225,19 +234,18 @@ TextureIndex build_index(const IndexBuildOptions& o) {
     return true;
   };
   for (const auto& f : graph_files(o.graph_dirs)) {
-    if (held_out.count(f.stem().string())) continue;
+    if (held_out.count(f.path.stem().string())) continue;
     Graph g;
     try {
-      g = read_compact_graph(read_file(f), cat, f.string());
+      g = read_compact_graph(read_file(f.path), cat, f.path.string());
     } catch (const UserError&) {
       continue;  // several graphs, or not a graph: not an entry
     }
-    if (o.progress) o.progress("index: " + f.generic_string());
-    const std::string source =
-        f.generic_string().find("corpus") != std::string::npos ? "corpus" : "material";
+    if (o.progress) o.progress("index: " + f.name);
+    const std::string source = f.name.find("corpus") != std::string::npos ? "corpus" : "material";
     // Photographs show a material at any scale: it enters repeated 1, 2, 4 and 8 times.
     for (int tiles : {1, 2, 4, 8})
-      add(f.generic_string() + (tiles > 1 ? "@x" + std::to_string(tiles) : ""), source,
+      add(f.name + (tiles > 1 ? "@x" + std::to_string(tiles) : ""), source,
           tiled_material(g, tiles));
   }
   if (o.generators)
@@ -269,6 +277,17 @@ TextureIndex load_or_build_index(const IndexBuildOptions& o, const fs::path& fil
   save_index(index, file);
   if (rebuilt) *rebuilt = true;
   return index;
+}
+
+IndexBuildOptions default_index_options() {
+  IndexBuildOptions o;
+  const fs::path root = MM_SOURCE_DIR;
+  std::error_code ec;
+  for (const char* d : {"materials", "data/corpus_prepped"})
+    if (fs::is_directory(root / d, ec)) o.graph_dirs.push_back(root / d);
+  if (fs::is_regular_file(root / "materials" / "split.yaml", ec))
+    o.exclude_split = root / "materials" / "split.yaml";
+  return o;
 }
 
 fs::path default_index_path() {

@@ -39,6 +39,10 @@ TextureIndex build_index(const IndexBuildOptions& o);
 TextureIndex load_or_build_index(const IndexBuildOptions& o, const std::filesystem::path& file,
                                  bool* rebuilt = nullptr);
 
+// The inputs of the default index: the source tree's materials/ and data/corpus_prepped/, the
+// held-out materials of materials/split.yaml left out.
+IndexBuildOptions default_index_options();
+
 // Where `generate --target` keeps the default index: $MM_INDEX, else
 // ~/.cache/multimat/texture_index.bin.
 std::filesystem::path default_index_path();

@@ -50,7 +50,7 @@ const std::vector<CliOption>& build_table() {
        "written on failure; viz, trace: the picture file; train: the model file; generate: the "
        "samples' directory",
        {"render", "diff", "prep", "viz", "report", "train", "generate", "trace", "optimize",
-        "index"},
+        "inverse-report"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --output: empty path");
          o.output = v;
@@ -71,7 +71,7 @@ const std::vector<CliOption>& build_table() {
       {{"--seed"},
        "N",
        "random seed (default 0)",
-       {"render", "viz", "report", "generate", "optimize", "index"},
+       {"render", "viz", "report", "generate", "optimize", "index", "inverse-report"},
        [](CliOptions& o, const std::string& v) {
          o.seed = static_cast<uint32_t>(parse_int_option("--seed", v, 0, UINT32_MAX));
        }},
@@ -260,9 +260,9 @@ const std::vector<CliOption>& build_table() {
        }},
       {{"--model"},
        "PATH",
-       "serve, generate: embedded model file (default: the model the build trained; generate "
-       "also takes 'embedded' for it)",
-       {"serve", "generate"},
+       "serve, generate, inverse-report: embedded model file (default: the model the build "
+       "trained; generate also takes 'embedded' for it)",
+       {"serve", "generate", "inverse-report"},
        [](CliOptions& o, const std::string& v) {
          if (v.empty()) throw UsageError("option --model: empty path");
          o.model = v;
@@ -347,9 +347,9 @@ const std::vector<CliOption>& build_table() {
        }},
       {{"--time-limit"},
        "S",
-       "generate: wall time limit per sample in seconds (default 300); optimize: for the whole "
-       "fit (default 60)",
-       {"generate", "optimize"},
+       "generate: wall time limit per sample in seconds (default 300; with --target 60, for "
+       "retrieval, search and optimization together); optimize: for the whole fit (default 60)",
+       {"generate", "optimize", "inverse-report"},
        [](CliOptions& o, const std::string& v) {
          o.time_limit = parse_float_option("--time-limit", v, 0, 1e9);
          o.time_limit_set = true;
@@ -400,6 +400,49 @@ const std::vector<CliOption>& build_table() {
            o.optimize_sizes.push_back(n);
            start = end + 1;
          }
+       }},
+      {{"--no-optimize"},
+       "",
+       "generate --target: leave out the final optimization of the best candidates' parameters",
+       {"generate"},
+       [](CliOptions& o, const std::string&) { o.no_optimize = true; }},
+      {{"--no-retrieval"},
+       "",
+       "generate --target: no retrieval from the index (the search starts from the empty graph)",
+       {"generate"},
+       [](CliOptions& o, const std::string&) { o.no_retrieval = true; }},
+      {{"--index"},
+       "FILE",
+       "generate --target, index: the retrieval index file (default $MM_INDEX, else "
+       "~/.cache/multimat/texture_index.bin, built when missing or stale; a file named here is "
+       "used as it is)",
+       {"generate", "index", "inverse-report"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --index: empty path");
+         o.index = v;
+       }},
+      {{"--doc"},
+       "FILE",
+       "inverse-report: the document whose measured sections are replaced (docs/inverse.md)",
+       {"inverse-report"},
+       [](CliOptions& o, const std::string& v) {
+         if (v.empty()) throw UsageError("option --doc: empty path");
+         o.doc = v;
+       }},
+      {{"--sections"},
+       "LIST",
+       "inverse-report: the sections to regenerate, comma separated (calibration, photos, "
+       "held-out; default all)",
+       {"inverse-report"},
+       [](CliOptions& o, const std::string& v) {
+         size_t start = 0;
+         while (start <= v.size()) {
+           size_t end = v.find(',', start);
+           if (end == std::string::npos) end = v.size();
+           if (end > start) o.sections.push_back(v.substr(start, end - start));
+           start = end + 1;
+         }
+         if (o.sections.empty()) throw UsageError("option --sections: empty list");
        }},
       {{"--beam"},
        "N",

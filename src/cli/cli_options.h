@@ -88,6 +88,11 @@ struct CliOptions {
   bool no_discrete = false;             // --no-discrete
   std::vector<int> optimize_sizes;      // --sizes
   int beam = 3;                         // --beam: partial graphs kept (with --target)
+  bool no_optimize = false;             // --no-optimize (generate --target)
+  bool no_retrieval = false;            // --no-retrieval (generate --target)
+  std::string index;                    // --index: the retrieval index file
+  std::string doc;                      // --doc (inverse-report)
+  std::vector<std::string> sections;    // --sections (inverse-report)
 };
 
 struct CliOption {

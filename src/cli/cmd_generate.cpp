@@ -8,18 +8,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/index_build.h"
 #include "cli/cli.h"
 #include "cli/cli_util.h"
 #include "compact/compact.h"
 #include "core/file_util.h"
 #include "core/hash.h"
 #include "engine/engine.h"
-#include "eval/image_distance.h"
 #include "io/image_io.h"
 #include "models/load_model.h"
+#include "optimize/param_fit.h"
 #include "render/pbr.h"
 #include "render/preview.h"
 #include "sbs/sbs_writer.h"
+#include "synth/inverse.h"
 #include "synth/search.h"
 #include "viz/graph_picture.h"
 
@@ -83,35 +85,104 @@ nlohmann::json stats_json(const SearchResult& r) {
 
 // Writes one sample's files; every file atomically. Returns false when the maps could not be
 // computed (the graph and log are written anyway).
-bool write_sample(const fs::path& dir, const SearchResult& r, const SearchLog& log, Engine& engine,
-                  const CliOptions& o, int size, const Image* target, nlohmann::json& info) {
+bool write_sample(const fs::path& dir, const Graph& graph, bool valid, const SearchLog& log,
+                  Engine& engine, int size, nlohmann::json& info) {
   fs::create_directories(dir);
   write_file_atomic(dir / "search.jsonl", log.jsonl());
-  write_file_atomic(dir / "graph.yaml", write_compact_graph(r.graph));
-  if (!r.valid) return false;
-  write_file_atomic(dir / "graph.sbs", write_sbs(r.graph));
+  write_file_atomic(dir / "graph.yaml", write_compact_graph(graph));
+  if (!valid) return false;
+  write_file_atomic(dir / "graph.sbs", write_sbs(graph));
   EvalOptions eo;
   eo.size_log2 = Int2{cli::log2_ceil(size), cli::log2_ceil(size)};
   eo.seed = 0;
-  EvalResult er = engine.evaluate(r.graph, eo);
+  EvalResult er = engine.evaluate(graph, eo);
   if (!er.ok()) {
     info["failure"] = "the graph does not execute at " + std::to_string(size) + " px";
     return false;
   }
-  for (const Node* out : r.graph.outputs()) {
-    int idx = r.graph.index_of(out->id);
+  for (const Node* out : graph.outputs()) {
+    int idx = graph.index_of(out->id);
     if (idx < 0 || er.nodes[idx].outputs.empty() || !er.nodes[idx].outputs[0]) continue;
     write_file_atomic(dir / (output_file_stem(*out) + ".png"),
                       encode_png(*er.nodes[idx].outputs[0]));
   }
   RenderOptions ro;
-  Image render = render_material(maps_from_outputs(r.graph, er), ro);
+  Image render = render_material(maps_from_outputs(graph, er), ro);
   write_file_atomic(dir / "render.png", encode_png(render));
-  if (target) info["distance_512"] = image_distance(render, *target).total;
-  VizPicture pic = graph_picture(r.graph, Catalog::builtin(), &er);
+  VizPicture pic = graph_picture(graph, Catalog::builtin(), &er);
   write_file_atomic(dir / "graph.png", pic.bytes);
-  (void)o;
   return true;
+}
+
+// The capture render of `g` at 256 px (for the comparison picture); a black square when the
+// graph gives none.
+Image capture_of(const Graph& g, Engine& engine) {
+  EvalOptions eo;
+  eo.size_log2 = Int2{8, 8};
+  const EvalResult r = engine.evaluate(g, eo);
+  try {
+    if (r.ok()) return capture_render(g, r, 256);
+  } catch (const UserError&) {
+  }
+  return Image(256, 256, 4, 0.f);
+}
+
+nlohmann::json candidate_json(const InverseCandidate& c) {
+  if (c.distance < 0) return nullptr;
+  return {{"origin", c.origin}, {"distance", c.distance}};
+}
+
+// Inverse generation of one sample: retrieval, search, optimization (synth/inverse.h); the
+// sample's files plus compare.png (target | retrieved | after search | after optimization).
+bool generate_for_target(const CliOptions& o, Model& model, const TextureIndex& index,
+                         const Image& target, SearchOptions so, const fs::path& dir, int size,
+                         Engine& engine, nlohmann::json& info) {
+  SearchLog log;
+  so.log = &log;
+  InverseOptions io;
+  io.time_limit = o.time_limit_set ? o.time_limit : 60;
+  io.search_options = so;
+  io.search = so.beam_width > 0;
+  io.optimize = !o.no_optimize;
+  io.retrieved = o.no_retrieval ? 0 : io.retrieved;
+  io.optimize_options.seed = so.seed;
+  if (cli::progress_enabled(o.quiet))
+    io.progress = [&](const std::string& line) {
+      std::fprintf(stderr, "\rmultimat: %s: %s\n", so.graph_name.c_str(), line.c_str());
+    };
+  const InverseResult r = run_inverse(model, index, target, io, &engine);
+  info = stats_json(r.search);
+  const bool found = r.best.distance >= 0;
+  info["valid"] = found;
+  if (!found) info["failure"] = "no candidate executed: " + r.search.failure;
+  info["distance"] = found ? r.best.distance : -1;
+  info["origin"] = found ? r.best.origin : "";
+  info["retrieved"] = candidate_json(r.retrieved);
+  info["searched"] = candidate_json(r.searched);
+  info["candidates"] = static_cast<int>(r.candidates.size());
+  info["optimized"] = nlohmann::json::array();
+  for (const auto& opt : r.optimized)
+    info["optimized"].push_back({{"before", opt.before},
+                                 {"after", opt.after},
+                                 {"evaluations", opt.evaluations},
+                                 {"seconds", opt.seconds},
+                                 {"changes", opt.changes.size()}});
+  info["seconds"] = r.seconds;
+  info["retrieval_seconds"] = r.retrieval_seconds;
+  info["search_seconds"] = r.search_seconds;
+  info["optimize_seconds"] = r.optimize_seconds;
+  Graph best = r.best.graph;
+  best.name = so.graph_name;
+  const bool ok = write_sample(dir, best, found, log, engine, size, info);
+  if (ok) {
+    // target | retrieved | after search | after optimization (the best, whatever made it).
+    const Image none(256, 256, 4, 0.f);
+    const Image a = r.retrieved.distance >= 0 ? capture_of(r.retrieved.graph, engine) : none;
+    const Image b = r.searched.distance >= 0 ? capture_of(r.searched.graph, engine) : none;
+    const Image c = capture_of(r.best.graph, engine);
+    write_file_atomic(dir / "compare.png", encode_png(side_by_side({&target, &a, &b, &c}, 256)));
+  }
+  return ok;
 }
 
 int run_generate(const CliOptions& o) {
@@ -129,15 +200,28 @@ int run_generate(const CliOptions& o) {
 
   Engine engine;
   engine.set_cache_budget(1ull << 30);
+  // Inverse generation reads the retrieval index (built once, then cached).
+  TextureIndex index;
+  if (target && !o.no_retrieval) {
+    if (!o.index.empty()) {
+      // An index the user names is used as it is (it may be built from other graphs).
+      index = load_index(o.index);
+    } else {
+      const fs::path file = app::default_index_path();
+      if (show) std::fprintf(stderr, "multimat: reading the retrieval index %s\n", file.c_str());
+      bool rebuilt = false;
+      index = app::load_or_build_index(app::default_index_options(), file, &rebuilt);
+      if (show && rebuilt)
+        std::fprintf(stderr, "multimat: built the retrieval index (%zu entries)\n",
+                     index.entries.size());
+    }
+  }
   nlohmann::json summary = nlohmann::json::array();
   int valid = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < o.num; ++i) {
-    SearchLog log;
     SearchOptions so;
     so.mode = mode;
-    // --beam 0: the search runs unconditionally; the target only scores the result.
-    so.target = target && o.beam > 0 ? &*target : nullptr;
     so.tree_search = !o.no_tree_search;
     so.max_nodes = o.max_nodes;
     so.max_seconds = o.time_limit;
@@ -146,7 +230,6 @@ int run_generate(const CliOptions& o) {
     char name[32];
     std::snprintf(name, sizeof name, "sample_%03d", i);
     so.graph_name = name;
-    so.log = &log;
     if (show)
       so.progress = [&, i](const SearchProgress& p) {
         double elapsed =
@@ -160,18 +243,26 @@ int run_generate(const CliOptions& o) {
                      eta.c_str());
         std::fflush(stderr);
       };
-    SearchResult r = run_search(*model, so, &engine);
-    nlohmann::json info = stats_json(r);
-    info["sample"] = name;
-    bool ok =
-        write_sample(out_dir / name, r, log, engine, o, size, target ? &*target : nullptr, info);
-    if (ok) ++valid;
-    if (!ok && r.valid) info["valid"] = false;
-    summary.push_back(std::move(info));
-    if (!r.valid) {
-      if (show) std::fprintf(stderr, "\n");
-      std::fprintf(stderr, "multimat: %s: no valid material: %s\n", name, r.failure.c_str());
+    nlohmann::json info;
+    bool ok = false;
+    if (target) {
+      ok = generate_for_target(o, *model, index, *target, so, out_dir / name, size, engine, info);
+    } else {
+      SearchLog log;
+      so.log = &log;
+      const SearchResult r = run_search(*model, so, &engine);
+      info = stats_json(r);
+      ok = write_sample(out_dir / name, r.graph, r.valid, log, engine, size, info);
+      if (!ok && r.valid) info["valid"] = false;
     }
+    info["sample"] = name;
+    if (ok) ++valid;
+    if (!ok) {
+      if (show) std::fprintf(stderr, "\n");
+      std::fprintf(stderr, "multimat: %s: no valid material: %s\n", name,
+                   info.value("failure", std::string("the graph does not execute")).c_str());
+    }
+    summary.push_back(std::move(info));
   }
   if (show) std::fprintf(stderr, "\n");
   write_file_atomic(out_dir / "summary.json", summary.dump(1) + "\n");
@@ -185,15 +276,21 @@ Subcommand make_cmd() {
   c.name = "generate";
   c.summary = "generate materials node by node with the tree search (embedded model or a server)";
   c.usage =
-      "-o DIR [--target IMAGE] [--model embedded|PATH | --server URL --model-name NAME] "
-      "[options]";
-  c.example = "multimat generate --num 4 --seed 1 -o out/";
+      "-o DIR [--target IMAGE [--no-optimize] [--no-retrieval] [--index FILE]] [--model "
+      "embedded|PATH | --server URL --model-name NAME] [options]";
   c.details =
       "Writes DIR/sample_NNN/ per sample: graph.yaml, graph.sbs, basecolor/normal/roughness/"
       "metallic/height.png, render.png, graph.png and search.jsonl (draw it with `multimat "
       "trace`), and DIR/summary.json with the statistics of every sample (validity, NER, repairs, "
       "samples, time). Exit status 1 when a sample found no valid material. See "
-      "docs/synthesis.md.";
+      "docs/synthesis.md.\n"
+      "With --target IMAGE (inverse generation, docs/inverse.md): the nearest graphs of the "
+      "retrieval index (`multimat index`, built on first use), the tree search seeded by them "
+      "and scored by the texture distance of the capture render, then the parameters of the "
+      "best two optimized; --time-limit (default 60 s) covers the three steps. Each sample "
+      "also gets compare.png (target | retrieved | after search | after optimization) and its "
+      "summary the distances and seconds of each step.";
+  c.example = "multimat generate --target photo.png -o out/";
   c.run = run_generate;
   return c;
 }

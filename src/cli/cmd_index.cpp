@@ -15,15 +15,16 @@ namespace {
 namespace fs = std::filesystem;
 
 app::IndexBuildOptions build_options(const CliOptions& o, size_t first_dir) {
-  app::IndexBuildOptions b;
-  for (size_t i = first_dir; i < o.positional.size(); ++i)
-    b.graph_dirs.emplace_back(o.positional[i]);
-  if (b.graph_dirs.empty())
-    for (const char* d : {"materials", "data/corpus_prepped"})
-      if (fs::is_directory(d)) b.graph_dirs.emplace_back(d);
-  b.exclude_split = o.exclude_split.empty() && fs::is_regular_file("materials/split.yaml")
-                        ? fs::path("materials/split.yaml")
-                        : fs::path(o.exclude_split);
+  app::IndexBuildOptions b = app::default_index_options();
+  if (o.positional.size() > first_dir) {
+    b.graph_dirs.clear();
+    for (size_t i = first_dir; i < o.positional.size(); ++i) {
+      if (!fs::exists(o.positional[i]))
+        throw UserError(o.positional[i], "", "no such file or folder of graphs");
+      b.graph_dirs.emplace_back(o.positional[i]);
+    }
+  }
+  if (!o.exclude_split.empty()) b.exclude_split = o.exclude_split;
   if (o.size) b.size = *o.size;
   b.seed = o.seed;
   if (cli::progress_enabled(o.quiet))
@@ -34,7 +35,7 @@ app::IndexBuildOptions build_options(const CliOptions& o, size_t first_dir) {
 int run_index(const CliOptions& o) {
   if (o.positional.empty()) throw UsageError("index takes an action: build or query");
   const std::string action = o.positional[0];
-  const fs::path file = o.output.empty() ? app::default_index_path() : fs::path(o.output);
+  const fs::path file = o.index.empty() ? app::default_index_path() : fs::path(o.index);
   if (action == "build") {
     const app::IndexBuildOptions b = build_options(o, 1);
     bool rebuilt = false;
@@ -61,15 +62,16 @@ Subcommand make_index() {
   c.name = "index";
   c.summary = "build the retrieval index of inverse generation, or query it with an image";
   c.usage =
-      "build [GRAPH_DIRS...] [-o FILE] [--size N] [--exclude-split FILE] | query IMAGE [-o FILE] "
-      "[--num K]";
+      "build [GRAPH_DIRS...] [--index FILE] [--size N] [--exclude-split FILE] | query IMAGE "
+      "[--index FILE] [--num K]";
   c.details =
-      "build: renders every graph of GRAPH_DIRS (default materials/ and data/corpus_prepped/,\n"
-      "the held-out materials of materials/split.yaml left out) and every noise and pattern\n"
-      "generator in a small material template with parameter variants, and keeps the texture\n"
-      "features of their capture renders (--size, default 128) in FILE (default $MM_INDEX, else\n"
+      "build: renders every graph of GRAPH_DIRS (default the source tree's materials/ and\n"
+      "data/corpus_prepped/, the held-out materials of materials/split.yaml left out) at 1, 2,\n"
+      "4 and 8 repeats, and every noise and pattern generator in a small material template\n"
+      "with parameter variants, and keeps the texture features of their capture renders\n"
+      "(--size, default 128) in FILE (default $MM_INDEX, else\n"
       "~/.cache/multimat/texture_index.bin). An index built from the same inputs is kept as it\n"
-      "is. query: the --num nearest entries to IMAGE, with their distances.";
+      "is. query: the --num nearest entries to IMAGE by the retrieval distance.";
   c.example = "multimat index build && multimat index query photos/brick.png --num 5";
   c.run = run_index;
   return c;

@@ -21,27 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Side by side: the images at `size` x `size`, a 4-pixel white gap between them.
-Image side_by_side(const std::vector<const Image*>& images, int size) {
-  const int gap = 4;
-  const int n = static_cast<int>(images.size());
-  Image out(n * size + (n - 1) * gap, size, 4, 1.f);
-  for (int i = 0; i < n; ++i) {
-    Image rgb = images[i]->channels() == 4 ? *images[i] : convert_channels(*images[i], 4);
-    const Image small = box_resize(rgb, size, size);
-    for (int y = 0; y < size; ++y)
-      std::copy(small.row(y), small.row(y) + 4 * size, out.row(y) + 4 * i * (size + gap));
-  }
-  return out;
-}
-
-// The graph with the fitted exposed values as its defaults: the saved file has the look found.
-Graph with_exposed_defaults(Graph g, const std::map<std::string, Value>& exposed) {
-  for (auto& p : g.params)
-    if (auto it = exposed.find(p.id); it != exposed.end()) p.default_value = it->second;
-  return g;
-}
-
 int run_optimize(const CliOptions& o) {
   if (o.positional.size() != 1) throw UsageError("optimize takes one GRAPH file");
   if (o.target.empty()) throw UsageError("optimize needs a target image (--target IMG)");
@@ -100,7 +79,7 @@ int run_optimize(const CliOptions& o) {
   const EvalResult after = evaluate(r.graph, r.exposed);
   const Image before_capture = capture_render(rg.graph, before, size, eo.pool);
   const Image after_capture = capture_render(r.graph, after, size, eo.pool);
-  const Graph saved = with_exposed_defaults(r.graph, r.exposed);
+  const Graph saved = fitted_graph(r);
   write_file_atomic(out / "graph.yaml", write_compact_graph(saved));
   write_file_atomic(out / "graph.sbs", write_sbs(saved));
   for (const Node* n : r.graph.outputs()) {

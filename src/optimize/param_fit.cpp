@@ -159,6 +159,13 @@ std::vector<FitDimension> fit_dimensions(const Graph& g, const Catalog& cat) {
   return out;
 }
 
+Graph fitted_graph(const OptimizeResult& r) {
+  Graph g = r.graph;
+  for (auto& p : g.params)
+    if (auto it = r.exposed.find(p.id); it != r.exposed.end()) p.default_value = it->second;
+  return g;
+}
+
 Image capture_render(const Graph& g, const EvalResult& r, int size, ThreadPool* pool) {
   const MaterialMaps maps = maps_from_outputs(g, r);
   if (!maps.base_color && !maps.normal && !maps.roughness && !maps.metallic && !maps.height)
@@ -241,8 +248,6 @@ struct Fit {
     ++evaluations;
     EvalResult r = engine.evaluate(work, eo);
     double dist = kFailed;
-    if (getenv("MM_DEBUG_OPT") && !r.ok())
-      fprintf(stderr, "%s\n", to_string(r.diagnostics).c_str());
     if (r.ok()) {
       try {
         const Image cap = capture_render(work, r, size, eo.pool);
@@ -502,6 +507,26 @@ OptimizeResult optimize_graph(const Graph& g, const Image& target, const EvalOpt
       result.changes.push_back(f.dims[i].label() + buf);
     }
   return result;
+}
+
+Graph perturbed_graph(const Graph& g, uint64_t seed, double amount, const Catalog& cat,
+                      std::vector<std::string>* changes) {
+  static const Image kNoTarget;
+  Fit f(cat, g, kNoTarget, EvalOptions{}, OptimizeOptions{});
+  for (const FitDimension& d : fit_dimensions(g, cat)) {
+    if (d.kind != FitDimension::Kind::Continuous || d.node.empty()) continue;
+    const double x = f.read(d);
+    const uint64_t h = Hasher(seed).add_string(d.label()).value();
+    const double u = static_cast<double>(h >> 11) / 9007199254740992.0 * 2 - 1;
+    const double v = std::clamp(x + u * amount * (d.hi - d.lo), d.lo, d.hi);
+    f.apply(d, v);
+    if (changes) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, ": %g -> %g", x, v);
+      changes->push_back(d.label() + buf);
+    }
+  }
+  return f.work;
 }
 
 }  // namespace mm

@@ -71,6 +71,10 @@ struct OptimizeResult {
   std::vector<std::string> changes;      // "node.param: old -> new", in dimension order
 };
 
+// The best graph with the fitted exposed values as its parameters' defaults: the graph that has
+// the look found when saved and evaluated on its own.
+Graph fitted_graph(const OptimizeResult& r);
+
 // The dimensions a graph offers: every constant numeric parameter of its nodes (common ones
 // aside, random seeds as Seed dimensions) and its numeric exposed parameters, with the catalog's
 // ranges (soft range, else hard range, else around the value; always containing the value).
@@ -83,6 +87,13 @@ std::vector<FitDimension> fit_dimensions(const Graph& g, const Catalog& cat);
 OptimizeResult optimize_graph(const Graph& g, const Image& target, const EvalOptions& base,
                               const OptimizeOptions& options,
                               const Catalog& cat = Catalog::builtin());
+
+// `g` with every continuous node parameter moved by up to `amount` of its range (uniformly, from
+// a hash of the seed and the dimension; clamped to the range): the starting points of the
+// held-out recovery table (docs/inverse.md). `changes` gets "node.param[k]: old -> new".
+Graph perturbed_graph(const Graph& g, uint64_t seed, double amount,
+                      const Catalog& cat = Catalog::builtin(),
+                      std::vector<std::string>* changes = nullptr);
 
 // The capture render of an evaluated graph at `size` (its outputs by usage, then by name).
 // Throws UserError when no output gives a map.

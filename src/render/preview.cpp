@@ -117,4 +117,16 @@ std::vector<NodePreview> preview_all(const Graph& g, const EvalResult& result, i
   return out;
 }
 
+Image side_by_side(const std::vector<const Image*>& images, int size) {
+  const int gap = 4;
+  const int n = static_cast<int>(images.size());
+  Image out(std::max(1, n * size + (n - 1) * gap), size, 4, 1.f);
+  for (int i = 0; i < n; ++i) {
+    const Image small = make_preview(*images[i], size);
+    for (int y = 0; y < size; ++y)
+      std::copy(small.row(y), small.row(y) + 4 * size, out.row(y) + 4 * i * (size + gap));
+  }
+  return out;
+}
+
 }  // namespace mm

@@ -27,6 +27,10 @@ Image box_resize(const Image& src, int width, int height, ThreadPool* pool = nul
 // not clamped (PNG writing clamps). Throws UserError for size < 1 or an empty image.
 Image make_preview(const Image& img, int size, ThreadPool* pool = nullptr);
 
+// The images side by side at `size` x `size` each (box_resize; gray shown as gray RGB), a
+// 4-pixel white gap between them: target | before | after pictures.
+Image side_by_side(const std::vector<const Image*>& images, int size);
+
 struct NodePreview {
   std::string node;  // node id
   Image image;

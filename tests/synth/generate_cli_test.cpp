@@ -59,5 +59,42 @@ TEST(HeavyGenerateCli, WritesEverySampleFileAndTraces) {
   EXPECT_NE(usage.err.find("--model-name"), std::string::npos) << usage.err;
 }
 
+TEST(HeavyGenerateCli, TargetRetrievesSearchesOptimizesAndCompares) {
+  TempDir dir("mm_generate_target");
+  const fs::path model = dir / "model.json";
+  auto train = run_multimat(
+      {"train", std::string(MM_SOURCE_DIR) + "/examples/brick_wall.yaml", "-o", model.string()});
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  // A small index of two materials, and a target rendered from one of them.
+  const std::string materials = std::string(MM_SOURCE_DIR) + "/materials/";
+  const fs::path index = dir / "index.bin";
+  auto build = run_multimat({"index", "build", materials + "wood_planks.yaml",
+                             materials + "brick_running.yaml", "--index", index.string(), "--size",
+                             "64", "-q"});
+  ASSERT_EQ(build.exit_code, 0) << build.err;
+  auto render = run_multimat({"render", materials + "wood_planks.yaml", "--render", "capture",
+                              "--size", "256", "-o", (dir / "t").string(), "-q"});
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const fs::path out = dir / "out";
+  auto gen =
+      run_multimat({"generate", "--model", model.string(), "--target",
+                    (dir / "t" / "render.png").string(), "--index", index.string(), "--time-limit",
+                    "8", "--mode", "text", "--size", "64", "-o", out.string()});
+  ASSERT_EQ(gen.exit_code, 0) << gen.out << gen.err;
+  for (const char* f :
+       {"graph.yaml", "graph.sbs", "basecolor.png", "render.png", "compare.png", "search.jsonl"})
+    EXPECT_TRUE(fs::is_regular_file(out / "sample_000" / f)) << f;
+  const std::string summary = slurp(out / "summary.json");
+  for (const char* key : {"\"retrieved\"", "\"searched\"", "\"optimized\"", "\"retrieval_seconds\"",
+                          "\"optimize_seconds\"", "wood_planks"})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
+  // A named index that is not there is a user error naming it.
+  auto missing = run_multimat({"generate", "--model", model.string(), "--target",
+                               (dir / "t" / "render.png").string(), "--index",
+                               (dir / "none.bin").string(), "-o", out.string()});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("none.bin"), std::string::npos) << missing.err;
+}
+
 }  // namespace
 }  // namespace mm
