@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <numeric>
 #include <regex>
 #include <set>
@@ -118,6 +119,25 @@ struct EmbeddedModel::Impl {
   std::vector<std::string> vocab;            // proposable catalog types, then "output", then "END"
   std::vector<const NodeDef*> vocab_def;
   int n_types = 0;  // proposable catalog types in vocab
+  // Looks: the next-type counts summed over every code (the marginal the lift divides by).
+  Row look_marginal;
+  // The look features of the last target seen (a search asks with one target many times).
+  mutable std::mutex target_mutex;
+  mutable uint64_t target_hash = 0;
+  mutable std::shared_ptr<const TextureFeatures> target_features;
+
+  std::shared_ptr<const TextureFeatures> features_of_target(const Image& target) const {
+    Hasher h(0x100cu);
+    h.add_u64(static_cast<uint64_t>(target.width()) << 32 | static_cast<uint64_t>(target.height()));
+    h.add_u64(target.channels());
+    h.add_bytes(target.data(), target.pixel_count() * target.channels() * sizeof(float));
+    std::lock_guard<std::mutex> lock(target_mutex);
+    if (!target_features || target_hash != h.value()) {
+      target_features = std::make_shared<TextureFeatures>(texture_features(target, kLookSize));
+      target_hash = h.value();
+    }
+    return target_features;
+  }
 
   const Row* row(const std::string& table, const std::string& ctx) const {
     auto t = tables.find(table);
@@ -203,8 +223,20 @@ struct Step {
   std::set<std::string> graph_params;
   std::vector<int> sources;  // usable as inputs: non-output nodes
   Palette palette;
+  const Row* look = nullptr;  // the look counts of what the preview lacks (null: none)
 
   int n() const { return static_cast<int>(seq.size()); }
+
+  // How much more often `t` follows this look than it follows any: (count + k) / (expected + k),
+  // k = 5 counts of smoothing, clamped to [1/4, 4].
+  double look_lift(const std::string& t) const {
+    if (!look || m.look_marginal.total == 0) return 1;
+    const double marginal =
+        static_cast<double>(m.look_marginal.get(t)) / static_cast<double>(m.look_marginal.total);
+    const double expected = marginal * static_cast<double>(look->total);
+    constexpr double k = 5;
+    return std::clamp((static_cast<double>(look->get(t)) + k) / (expected + k), 0.25, 4.0);
+  }
 
   std::string fresh_id(const std::string& stem) const {
     if (!ids.count(stem) && compact::is_valid_node_id(stem)) return stem;
@@ -246,7 +278,7 @@ struct Step {
       p = m.wb(r1, t, p);
       p = m.wb(r2, t, p);
       p = m.wb(r3, t, p);
-      w[i] = p;
+      w[i] = p * look_lift(t);
     }
     return w;
   }
@@ -536,6 +568,12 @@ EmbeddedModel::EmbeddedModel(EmbeddedStats stats, std::string name, const Catalo
     impl->vocab_def.push_back(d);
   }
   impl->n_types = static_cast<int>(defs.size());
+  if (auto looks = impl->tables.find(kLookTable); looks != impl->tables.end())
+    for (const auto& [code, row] : looks->second)
+      for (const auto& [t, c] : row.c) {
+        impl->look_marginal.c[t] += c;
+        impl->look_marginal.total += c;
+      }
   impl->vocab.push_back(kOutputToken);
   impl->vocab_def.push_back(nullptr);
   impl->vocab.push_back(kEndOfGraph);
@@ -571,6 +609,17 @@ Step make_step(const EmbeddedModel::Impl& m, const GenerationContext& ctx,
   }
   for (const GraphParam& p : g.params) s.graph_params.insert(p.id);
   s.palette = target_palette(ctx.target);
+  // The look: the target against the latest node's preview (prompts without previews, the text
+  // mode, give the model no look).
+  if (ctx.target && !ctx.target->empty()) {
+    const ImagePtr preview = ctx.nodes.empty() ? nullptr : ctx.nodes.back().preview;
+    if (ctx.nodes.empty() || preview) {
+      const auto target = m.features_of_target(*ctx.target);
+      const TextureFeatures pf =
+          preview ? texture_features(*preview, kLookSize) : empty_preview_features();
+      s.look = m.row(kLookTable, look_code(*target, pf));
+    }
+  }
   return s;
 }
 

@@ -39,6 +39,10 @@ struct EmbeddedStats {
 // Adds the counts of one graph (nodes in CompactSBS order, which is topological).
 void train_on_graph(EmbeddedStats& stats, const Graph& g, const std::string& source,
                     const Catalog& catalog = Catalog::builtin());
+// Adds the look counts of one graph (embedded_features.h, look_code): the graph evaluated at
+// 64 px, its capture render the target, each node's type counted under the code of what the
+// previous node's output still lacks of it. A graph that does not execute adds none.
+void train_looks(EmbeddedStats& stats, const Graph& g, const Catalog& catalog = Catalog::builtin());
 
 // The model file: versioned JSON with sorted keys; same stats -> same bytes.
 std::string embedded_stats_to_json(const EmbeddedStats& stats);
@@ -50,6 +54,7 @@ EmbeddedStats embedded_stats_from_json(std::string_view text, const std::string&
 struct TrainOptions {
   std::vector<std::filesystem::path> inputs;
   std::filesystem::path exclude_split;  // materials/split.yaml: its held-out materials are refused
+  bool looks = true;                    // also count looks (renders of every graph; train_looks)
   // Folder inputs silently skip held-out materials; a held-out file named explicitly is refused.
 };
 struct TrainReport {

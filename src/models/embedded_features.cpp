@@ -1,6 +1,7 @@
 #include "models/embedded_features.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "compact/compact.h"
 #include "compact/compact_text.h"
@@ -77,7 +78,9 @@ StepKeys step_keys(const std::vector<SeqNode>& seq) {
   std::string p2 = n >= 2 ? seq[n - 2].type : kStartToken;
   if (n >= 1 && seq[n - 1].output) p1 = kOutputToken;
   if (n >= 2 && seq[n - 2].output) p2 = kOutputToken;
-  std::string o = "o" + std::to_string(std::min(output_count(seq), 5));
+  // (Appended rather than "o" + to_string(): GCC 12 warns falsely about the latter at -O3.)
+  std::string o = "o";
+  o += std::to_string(std::min(output_count(seq), 5));
   // Open ends: nodes nobody reads yet, by the channel of their first output.
   bool open_gray = false, open_color = false;
   for (const SeqNode& s : seq) {
@@ -142,6 +145,56 @@ std::optional<Param> param_from_text(const std::string& type, const std::string&
   } catch (const UserError&) {
     return std::nullopt;
   }
+}
+
+namespace {
+
+double band_energy(const TextureFeatures& f, int from, int to) {
+  double e = 0;
+  for (int s = from; s < std::min(to, static_cast<int>(f.energy.size())); ++s) e += f.energy[s];
+  return e;
+}
+
+// How much the spectrum's power concentrates on one orientation: max / mean - 1 over the
+// orientation bins (0 for an isotropic texture).
+double anisotropy(const TextureFeatures& f) {
+  constexpr int kAngular = 8;
+  if (f.spectrum.size() % kAngular != 0 || f.spectrum.empty()) return 0;
+  double ang[kAngular] = {};
+  for (size_t i = 0; i < f.spectrum.size(); ++i) ang[i % kAngular] += std::exp(f.spectrum[i]);
+  double mx = 0, mean = 0;
+  for (double a : ang) {
+    mx = std::max(mx, a);
+    mean += a / kAngular;
+  }
+  return mean > 0 ? mx / mean - 1 : 0;
+}
+
+char compare_energy(double target, double preview) {
+  const double r = std::log(target + 1e-3) - std::log(preview + 1e-3);
+  return r > 0.7 ? 'L' : (r < -0.7 ? 'X' : '=');
+}
+
+}  // namespace
+
+std::string look_code(const TextureFeatures& t, const TextureFeatures& p) {
+  const int half = t.scales / 2;
+  std::string code = "f";
+  code += compare_energy(band_energy(t, 0, half), band_energy(p, 0, half));
+  code += " c";
+  code += compare_energy(band_energy(t, half, t.scales), band_energy(p, half, p.scales));
+  const double ct = std::hypot(t.mean_lab[1], t.mean_lab[2]);
+  const double cp = std::hypot(p.mean_lab[1], p.mean_lab[2]);
+  code += ct > cp + 8 ? " kL" : " k=";
+  // An isotropic texture measures about 0.27 (the bins hold unequal numbers of frequencies).
+  code += anisotropy(t) > 0.6 && anisotropy(p) < 0.4 ? " dL" : " d=";
+  return code;
+}
+
+const TextureFeatures& empty_preview_features() {
+  static const TextureFeatures f =
+      texture_features(Image(kLookSize, kLookSize, 4, 0.5f), kLookSize);
+  return f;
 }
 
 }  // namespace mm::embedded

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "catalog/catalog.h"
+#include "core/image.h"
+#include "eval/texture_distance.h"
 #include "graph/graph.h"
 #include "graph/validate.h"
 
@@ -61,5 +63,18 @@ std::string param_text(const Node& n, const std::string& param, const Catalog& c
 // reads and writes whole nodes only).
 std::optional<Param> param_from_text(const std::string& type, const std::string& param,
                                      const std::string& text, const Catalog& catalog);
+
+// ---- looks (docs/embedded_model.md, "Looks") ----
+// What the current preview still lacks of the target, in texture-feature terms, as a short
+// code: fine-scale and coarse-scale band energy (L: the target has much more, X: much less, =),
+// colour (L: the target is much more saturated), direction (L: the target's spectrum is oriented
+// and the preview's is not). Training counts the next node's type per code (the target: the
+// graph's own capture render; the preview: the previous node's output); sampling reweights the
+// type distribution by the counts' lift over the marginal.
+inline constexpr int kLookSize = 64;  // analysis size of targets and previews
+inline constexpr const char* kLookTable = "look";
+std::string look_code(const TextureFeatures& target, const TextureFeatures& preview);
+// The features of what an empty graph shows (a flat mid-grey preview).
+const TextureFeatures& empty_preview_features();
 
 }  // namespace mm::embedded

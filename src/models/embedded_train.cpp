@@ -13,8 +13,10 @@
 #include "core/diagnostic.h"
 #include "core/file_util.h"
 #include "dataset/prep.h"
+#include "engine/engine.h"
 #include "models/embedded.h"
 #include "models/embedded_features.h"
+#include "render/pbr.h"
 
 namespace mm {
 
@@ -143,6 +145,44 @@ void train_on_graph(EmbeddedStats& stats, const Graph& g, const std::string& sou
   ++stats.graphs;
   stats.sources.push_back(source);
   std::sort(stats.sources.begin(), stats.sources.end());
+}
+
+void train_looks(EmbeddedStats& stats, const Graph& g, const Catalog& catalog) {
+  EvalOptions eo;
+  eo.size_log2 = Int2{6, 6};  // kLookSize
+  static_assert(kLookSize == 64);
+  Engine engine(catalog);
+  EvalResult r;
+  try {
+    r = engine.evaluate(g, eo);
+  } catch (const UserError&) {
+    return;  // a graph that does not execute teaches no looks
+  }
+  const MaterialMaps maps = maps_from_outputs(g, r);
+  if (!maps.base_color) return;
+  RenderOptions ro;
+  ro.scene = Scene::Capture;
+  ro.size = kLookSize;
+  ro.supersample = 1;
+  const TextureFeatures target = texture_features(render_material(maps, ro), kLookSize);
+  // The preview before node i: the previous node's first output (an empty graph: flat grey).
+  const TextureFeatures* preview = &empty_preview_features();
+  TextureFeatures last;
+  for (size_t i = 0; i <= g.nodes.size(); ++i) {
+    std::string tok;
+    if (i == g.nodes.size()) {
+      tok = kEndOfGraph;
+    } else {
+      const NodeDef* d = catalog.find(g.nodes[i].type);
+      tok = d && d->kind == NodeKind::Output ? kOutputToken : (d ? g.nodes[i].type : kUnknownToken);
+    }
+    add(stats, kLookTable, look_code(target, *preview), tok);
+    if (i < g.nodes.size() && i < r.nodes.size() && r.nodes[i].ok && !r.nodes[i].outputs.empty() &&
+        r.nodes[i].outputs[0]) {
+      last = texture_features(*r.nodes[i].outputs[0], kLookSize);
+      preview = &last;
+    }
+  }
 }
 
 // ---- model file ----
@@ -340,6 +380,7 @@ TrainReport train_embedded_model(const TrainOptions& opts, const Catalog& catalo
       return;
     }
     train_on_graph(report.stats, g, source, catalog);
+    if (opts.looks) train_looks(report.stats, g, catalog);
   };
   for (const auto& [file, explicit_file] : files) {
     if (is_held_out(file, "", held) && explicit_file) train_graph(file, Graph{}, true);
